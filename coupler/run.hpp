@@ -1,0 +1,6 @@
+#pragma once
+#include "cosim/cli.hpp"
+
+namespace coupler {
+int run_case(const cosim::RunOptions& options);
+}  // namespace coupler

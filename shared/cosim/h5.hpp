@@ -1,0 +1,112 @@
+// HDF5 output in the layout of DESIGN.md section 4.
+//
+// A File holds fixed datasets (written once) and time series. A Series is one group with its own
+// `time` dataset and any number of columns, each an extendible chunked dataset of shape
+// (nt, row shape...) that grows with `time` row by row, so every series matches its time by
+// construction. Rows are buffered in memory and written at flush(); flush() also flushes the
+// HDF5 metadata. maybe_flush() flushes when `interval` wall seconds have passed since the last
+// one, so a run killed at any moment leaves a file that opens and holds every row up to the last
+// flush (the metadata cache is kept from evicting between flushes, so nothing half-written is
+// reachable from the flushed metadata).
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cosim::h5 {
+
+enum class ColumnType { Real, Int };
+
+struct Column {
+  std::string name;
+  std::vector<std::uint64_t> row_shape;  // {} scalar per time, {n} a vector, {ny, nx} a field
+  ColumnType type = ColumnType::Real;
+  std::string unit;  // stored as the dataset's `unit` attribute when not empty
+};
+
+class File;
+
+class Series {
+ public:
+  /// Append one row: time and one span per column, each of the column's row size.
+  void append(double t, std::initializer_list<std::span<const double>> columns);
+  std::size_t rows() const { return written_ + pending_time_.size(); }
+  const std::string& group() const { return group_; }
+
+ private:
+  friend class File;
+  Series(File* file, std::string group, std::vector<Column> columns);
+  void write_pending();
+  struct Dataset;
+  File* file_;
+  std::string group_;
+  std::vector<Column> columns_;
+  std::vector<std::size_t> row_size_;
+  std::vector<double> pending_time_;
+  std::vector<std::vector<double>> pending_;  // per column, rows concatenated
+  std::size_t written_ = 0;
+  std::vector<std::int64_t> ids_;  // dataset ids: time first, then columns
+  std::size_t chunk_limit_rows_ = 0;
+ public:
+  ~Series();
+  Series(const Series&) = delete;
+  Series& operator=(const Series&) = delete;
+};
+
+class File {
+ public:
+  /// Create (truncate) `path` and write the root attributes `case`, `version`, `created`.
+  File(const std::string& path, const std::string& case_text, double flush_interval_s = 5.0);
+  ~File();
+  File(const File&) = delete;
+  File& operator=(const File&) = delete;
+
+  /// A fixed dataset; intermediate groups are created. Shape empty: a 1-D array of data.size().
+  void write(const std::string& path, std::span<const double> data, std::vector<std::uint64_t> shape = {},
+             const std::string& unit = "");
+  void write(const std::string& path, std::span<const std::int64_t> data, std::vector<std::uint64_t> shape = {});
+  /// A string or number attribute on a group or dataset ("/" for the root).
+  void attribute(const std::string& object, const std::string& name, const std::string& value);
+  void attribute(const std::string& object, const std::string& name, double value);
+
+  /// A time series group; the File owns it. Call once per group.
+  Series& series(const std::string& group, std::vector<Column> columns);
+
+  void flush();
+  /// Flush when the interval has passed since the last flush; cheap to call every step.
+  bool maybe_flush();
+  const std::string& path() const { return path_; }
+
+  // for Series
+  std::int64_t id() const { return id_; }
+  std::int64_t ensure_group(const std::string& path);
+
+ private:
+  std::string path_;
+  std::int64_t id_ = -1;
+  std::map<std::string, std::int64_t> groups_;
+  std::vector<std::unique_ptr<Series>> series_;
+  double interval_;
+  std::chrono::steady_clock::time_point last_flush_;
+};
+
+/// Read a whole dataset as doubles (any numeric type); `shape` receives its dimensions.
+std::vector<double> read(const std::string& file, const std::string& dataset, std::vector<std::uint64_t>* shape);
+/// Read a string attribute ("/" for the root).
+std::string read_attribute(const std::string& file, const std::string& object, const std::string& name);
+bool exists(const std::string& file, const std::string& object);
+
+/// run.h5: root attributes and external links (DESIGN.md section 4). `links` maps a link name to
+/// (target file relative to run.h5, object path in it).
+void write_links(const std::string& path, const std::string& case_text,
+                 const std::vector<std::pair<std::string, std::pair<std::string, std::string>>>& links);
+
+/// Version string (git describe) and an ISO-8601 UTC timestamp, as written into every file.
+std::string version();
+std::string now_iso8601();
+
+}  // namespace cosim::h5
