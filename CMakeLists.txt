@@ -1,6 +1,6 @@
 # Caisson breakwater co-simulator: a 2-D wave flume and a 2-D DEM, coupled through shared memory.
 cmake_minimum_required(VERSION 3.25)
-project(cosim VERSION 0.1.0 LANGUAGES CXX)
+project(cosim VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
