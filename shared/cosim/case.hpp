@@ -53,6 +53,13 @@ struct KeyDef {
   std::vector<std::string> options;  // for String: the allowed values (empty: free text)
   std::string doc;
   std::size_t row_length = 0;  // RealTable: fixed row length (0: any, but all rows equal)
+  bool required = true;        // with no default: must be given when its section is present
+
+  /// A key without a default that may be left out (check Case::has before reading it).
+  KeyDef& optional() {
+    required = false;
+    return *this;
+  }
 };
 
 struct SectionDef {

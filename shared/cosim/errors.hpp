@@ -17,6 +17,17 @@ struct RunError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Ctrl-C or SIGTERM: thrown from the time loop by check_interrupt(), so that files flush while
+/// the stack unwinds; the executable exits 128 + signal (130, 143).
+struct Interrupted {
+  int signal;
+};
+
+/// Throws Interrupted once SIGINT or SIGTERM has arrived (handlers installed by cli_main).
+void check_interrupt();
+/// The signal received (0: none); for loops that must stop a partner before unwinding.
+int interrupt_signal();
+
 /// Exit codes of every executable (DESIGN.md section 1).
 enum ExitCode : int { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2, kExitSigInt = 130, kExitSigTerm = 143 };
 

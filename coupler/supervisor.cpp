@@ -1,0 +1,85 @@
+#include "supervisor.hpp"
+
+#include <fmt/format.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "cosim/errors.hpp"
+
+extern char** environ;
+
+namespace coupler {
+
+std::string own_bin_dir() {
+  std::error_code ec;
+  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw cosim::RunError("cannot find the coupler's own folder (/proc/self/exe)");
+  return exe.parent_path().string();
+}
+
+Child spawn(const std::string& name, const std::string& exe, const std::vector<std::string>& args) {
+  if (access(exe.c_str(), X_OK) != 0)
+    throw cosim::RunError(fmt::format("{} not found at {} (build it: cmake --build build)", name, exe));
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  Child c{name, -1, 0, false};
+  if (int rc = posix_spawn(&c.pid, exe.c_str(), nullptr, nullptr, argv.data(), environ); rc != 0)
+    throw cosim::RunError(fmt::format("cannot start {}: {}", exe, std::strerror(rc)));
+  c.running = true;
+  return c;
+}
+
+bool succeeded(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+
+std::string describe_status(int status) {
+  if (WIFEXITED(status)) return fmt::format("exit {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return fmt::format("killed by signal {}", WTERMSIG(status));
+  return "ended";
+}
+
+int supervise(std::vector<Child>& children, double grace_s) {
+  int first_failed = -1;
+  bool stopping = false;
+  std::chrono::steady_clock::time_point stop_time{};
+  auto stop_all = [&](int sig) {
+    for (auto& c : children)
+      if (c.running) kill(c.pid, sig);
+  };
+  for (;;) {
+    bool any = false;
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      auto& c = children[i];
+      if (!c.running) continue;
+      int status = 0;
+      pid_t r = waitpid(c.pid, &status, WNOHANG);
+      if (r == c.pid) {
+        c.running = false;
+        c.status = status;
+        if (!succeeded(status) && first_failed < 0) first_failed = static_cast<int>(i);
+      } else {
+        any = true;
+      }
+    }
+    if (!any) break;
+    if (!stopping && (first_failed >= 0 || cosim::interrupt_signal())) {
+      stopping = true;
+      stop_time = std::chrono::steady_clock::now();
+      stop_all(SIGTERM);
+    }
+    if (stopping && std::chrono::duration<double>(std::chrono::steady_clock::now() - stop_time).count() > grace_s)
+      stop_all(SIGKILL);
+    // Children end rarely; a 20 ms poll costs nothing and keeps the supervisor off the cores.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return first_failed;
+}
+
+}  // namespace coupler

@@ -1,0 +1,31 @@
+// Child processes of a run: flume and dem, started from the coupler's own bin/ folder.
+#pragma once
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace coupler {
+
+struct Child {
+  std::string name;  // "flume", "dem"
+  pid_t pid = -1;
+  int status = 0;    // raw wait status once ended
+  bool running = false;
+};
+
+/// Folder of the running executable (build/bin/), where flume and dem are looked up.
+std::string own_bin_dir();
+
+/// Start `exe` with `args`; stdout and stderr are inherited, so their log lines reach the user.
+Child spawn(const std::string& name, const std::string& exe, const std::vector<std::string>& args);
+
+/// Wait until every child has ended. When one fails (non-zero exit or a signal), or when the
+/// coupler gets SIGINT/SIGTERM, the others get SIGTERM, so that they flush their files and stop;
+/// past `grace_s` seconds they get SIGKILL. Returns the index of the first child that failed, or -1.
+int supervise(std::vector<Child>& children, double grace_s = 10.0);
+
+/// "exit 0", "exit 2", "killed by signal 9" for a wait status.
+std::string describe_status(int status);
+bool succeeded(int status);
+
+}  // namespace coupler

@@ -1,0 +1,144 @@
+// The command-line frame of every executable: subcommands, common options, exit codes, progress.
+#include "cosim/cli.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "cosim/case.hpp"
+#include "cosim/errors.hpp"
+
+namespace cosim {
+
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+std::string clock_text(double s) {
+  if (!(s >= 0) || s > 1e7) return "--";
+  auto total = static_cast<long>(s + 0.5);
+  if (total < 60) return fmt::format("{}s", total);
+  if (total < 3600) return fmt::format("{}m{:02}s", total / 60, total % 60);
+  return fmt::format("{}h{:02}m", total / 3600, (total % 3600) / 60);
+}
+}  // namespace
+
+void check_interrupt() {
+  if (g_signal) throw Interrupted{static_cast<int>(g_signal)};
+}
+int interrupt_signal() { return static_cast<int>(g_signal); }
+
+int guarded_main(const char* program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return kExitBadInput;
+  } catch (const RunError& e) {
+    std::fprintf(stderr, "%s: run failed: %s\n", program, e.what());
+    return kExitRunFailed;
+  } catch (const Interrupted& i) {
+    std::fprintf(stderr, "%s: stopped by signal %d; files are flushed\n", program, i.signal);
+    return 128 + i.signal;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: run failed: %s\n", program, e.what());
+    return kExitRunFailed;
+  }
+}
+
+int cli_main(const std::string& program, const std::string& description, int argc, char** argv,
+             const std::vector<Subcommand>& subcommands) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  return guarded_main(program.c_str(), [&]() -> int {
+    CLI::App app{description, program};
+    app.require_subcommand(0, 1);
+    bool help_keys = false;
+    app.add_flag("--help-keys", help_keys, "Print every case key with type, default, unit and description");
+    auto* schema = app.add_subcommand("schema", "Print every case key with type, default, unit and description");
+    bool markdown = false;
+    schema->add_flag("--markdown", markdown, "As a markdown table");
+
+    std::vector<RunOptions> options(subcommands.size());
+    std::vector<CLI::App*> commands;
+    for (std::size_t i = 0; i < subcommands.size(); ++i) {
+      const auto& s = subcommands[i];
+      auto& o = options[i];
+      auto* c = app.add_subcommand(s.name, s.help);
+      c->add_option("CASE", o.case_file, "Case file (TOML)")->required();
+      o.out = s.default_out;
+      c->add_option("--out,-o", o.out, "Output file or folder")->capture_default_str();
+      c->add_option("--set", o.overrides, "Override a case key: --set flume.grid.refine=2 (repeatable)")
+          ->type_name("KEY=VALUE")
+          ->allow_extra_args(false);
+      c->add_flag("--quiet,-q", o.quiet, "No progress line or log, errors only");
+      if (s.attach) c->add_option("--attach", o.attach, "Shared-memory segment of a coupled run (set by coupler)");
+      if (s.replay) c->add_option("--replay", o.replay, "Replay /interface pressures from a flume.h5 or run.h5");
+      commands.push_back(c);
+    }
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      int rc = app.exit(e);
+      return rc == 0 ? kExitOk : kExitBadInput;
+    }
+    if (help_keys || schema->parsed()) {
+      std::cout << full_schema().describe(markdown);
+      return kExitOk;
+    }
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      if (commands[i]->parsed()) return subcommands[i].body(options[i]);
+    std::cerr << app.help();
+    return kExitBadInput;
+  });
+}
+
+void log_line(const std::string& program, bool quiet, const std::string& message) {
+  if (quiet) return;
+  std::fprintf(stderr, "[%s] %s\n", program.c_str(), message.c_str());
+}
+
+Progress::Progress(std::string label, double t_end, bool quiet, double log_every_s)
+    : label_(std::move(label)),
+      t_end_(t_end),
+      quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) != 0),
+      log_every_(log_every_s),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+double Progress::wall_seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void Progress::update(double t, const std::string& extra) {
+  if (quiet_) return;
+  auto now = std::chrono::steady_clock::now();
+  double since = std::chrono::duration<double>(now - last_).count();
+  if (since < (tty_ ? 0.25 : log_every_)) return;
+  last_ = now;
+  double wall = wall_seconds();
+  double eta = t > 0 ? wall * (t_end_ - t) / t : -1;
+  std::string line = fmt::format("[{}] t = {:.4g} / {:.4g} s  wall {}  ETA {}{}{}", label_, t, t_end_,
+                                 clock_text(wall), clock_text(eta), extra.empty() ? "" : "  ", extra);
+  if (tty_)
+    std::fprintf(stderr, "\r%s\033[K", line.c_str());
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+void Progress::finish(double t, const std::string& extra) {
+  if (quiet_) return;
+  std::string line = fmt::format("[{}] done: t = {:.4g} s in {} wall{}{}", label_, t, clock_text(wall_seconds()),
+                                 extra.empty() ? "" : "  ", extra);
+  if (tty_)
+    std::fprintf(stderr, "\r%s\033[K\n", line.c_str());
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+}  // namespace cosim
