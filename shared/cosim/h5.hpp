@@ -22,6 +22,9 @@ namespace cosim::h5 {
 enum class ColumnType { Real, Int };
 
 struct Column {
+  Column(std::string name_, std::vector<std::uint64_t> row_shape_ = {}, ColumnType type_ = ColumnType::Real,
+         std::string unit_ = "")
+      : name(std::move(name_)), row_shape(std::move(row_shape_)), type(type_), unit(std::move(unit_)) {}
   std::string name;
   std::vector<std::uint64_t> row_shape;  // {} scalar per time, {n} a vector, {ny, nx} a field
   ColumnType type = ColumnType::Real;
