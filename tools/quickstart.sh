@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# From a fresh Debian 12 machine to a result: installs what is missing, builds, then
+#   tools/quickstart.sh run    runs the paper's case, cases/takayama2004.toml, into runs/takayama2004/
+#   tools/quickstart.sh test   runs the default test labels (unit and quick)
+# Run again on a ready machine, it skips what is done (packages present, build up to date).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+what=${1:-}
+if [[ $what != run && $what != test ]]; then
+  echo "usage: tools/quickstart.sh run|test" >&2
+  exit 2
+fi
+
+packages=(build-essential cmake ninja-build git pkg-config
+  libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libtoml11-dev libcli11-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-h5py python3-numpy python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "== installing: ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+echo "== building (build/, Release)"
+if [[ ! -f build/build.ninja ]]; then
+  cmake --preset release >/dev/null
+fi
+cmake --build --preset release -j "$(nproc)"
+
+if [[ $what == test ]]; then
+  echo "== tests: labels unit and quick (the long ones: ctest --test-dir build -L verification)"
+  exec ctest --test-dir build -L 'unit|quick' --output-on-failure -j 2
+fi
+
+run=runs/takayama2004
+echo "== running cases/takayama2004.toml into $run/"
+build/bin/coupler run cases/takayama2004.toml --out "$run"
+/usr/bin/python3 tools/plot_run.py "$run"
