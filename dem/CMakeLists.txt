@@ -1,5 +1,15 @@
 add_library(dem_schema STATIC schema.cpp)
 target_link_libraries(dem_schema PUBLIC cosim_shared)
 
+# The solver core: plain structs in, no case loader, no HDF5 (tests and benches build on it alone).
+add_library(dem_core STATIC
+  model.cpp contact_law.cpp neighbor_list.cpp contact_forces.cpp gravity.cpp forcing.cpp
+  integrate.cpp stability.cpp simulation.cpp scenes.cpp)
+target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dem_core PRIVATE cosim_flags)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(dem_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
 add_executable(dem main.cpp)
-target_link_libraries(dem PRIVATE cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
+target_link_libraries(dem PRIVATE dem_core cosim_schema cosim_shared CLI11::CLI11 fmt::fmt cosim_flags)

@@ -1,0 +1,24 @@
+// Narrow phase and contact forces: for every candidate pair of the neighbour list, the overlap
+// and normal from the pair's geometry (eq. 9 for two discs), the relative velocity at the
+// contact (eqs. 10-12), the composed contact law (contact_law.hpp) and the forces and torques
+// added to both discs. Walls are fixed: only the disc gets the force.
+//
+// Shape pairs go through a [ShapeKind][ShapeKind] table of list kernels, one indirect call per
+// list, never per contact; superquadric pairs get their slot in a later issue.
+#pragma once
+#include "model.hpp"
+#include "neighbor_list.hpp"
+
+namespace dem {
+
+struct ContactStats {
+  long contacts = 0;               // closed contacts this step
+  double max_overlap_ratio = 0.0;  // largest delta_n / (smaller diameter of the pair)
+};
+
+/// Add the contact forces of this step to p.fx, p.fy, p.torque (which the caller zeroed).
+/// The tangential spring histories in `nl` advance by one step of length dt.
+ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws,
+                            NeighborList& nl, double dt);
+
+}  // namespace dem

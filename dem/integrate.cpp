@@ -1,0 +1,55 @@
+#include "integrate.hpp"
+
+#include <cmath>
+
+namespace dem {
+
+void integrate_discs(Particles& p, double dt) {
+  // Branch-free over all discs: fixed discs and body members have inv_mass = inv_inertia = 0 and
+  // zero velocity or (members) are placed again by integrate_bodies.
+  const std::size_t n = p.size();
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict th = p.theta.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict om = p.omega.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict tq = p.torque.data();
+  const double* __restrict im = p.inv_mass.data();
+  const double* __restrict ii = p.inv_inertia.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += dt * fx[i] * im[i];
+    vy[i] += dt * fy[i] * im[i];
+    om[i] += dt * tq[i] * ii[i];
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+    th[i] += dt * om[i];
+  }
+}
+
+void integrate_bodies(Particles& p, Bodies& b, double dt) {
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const int first = b.first_member[k], last = first + b.member_count[k];
+    double Fx = b.fx[k], Fy = b.fy[k], T = b.torque[k];
+    for (int m = first; m < last; ++m) {
+      Fx += p.fx[m], Fy += p.fy[m];
+      T += p.torque[m] + (p.x[m] - b.x[k]) * p.fy[m] - (p.y[m] - b.y[k]) * p.fx[m];
+    }
+    b.vx[k] += dt * Fx / b.mass[k];
+    b.vy[k] += dt * Fy / b.mass[k];
+    if (!b.lock_rotation[k]) b.omega[k] += dt * T / b.inertia[k];
+    b.x[k] += dt * b.vx[k];
+    b.y[k] += dt * b.vy[k];
+    b.theta[k] += dt * b.omega[k];
+    const double c = std::cos(b.theta[k]), s = std::sin(b.theta[k]);
+    for (int m = first; m < last; ++m) {
+      const double rx = c * b.member_dx[m] - s * b.member_dy[m], ry = s * b.member_dx[m] + c * b.member_dy[m];
+      p.x[m] = b.x[k] + rx, p.y[m] = b.y[k] + ry, p.theta[m] = b.theta[k] + b.member_dtheta[m];
+      p.vx[m] = b.vx[k] - b.omega[k] * ry, p.vy[m] = b.vy[k] + b.omega[k] * rx, p.omega[m] = b.omega[k];
+    }
+  }
+}
+
+}  // namespace dem

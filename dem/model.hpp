@@ -1,0 +1,120 @@
+// The DEM's state: discs (hot arrays, structure of arrays), rigid bodies made of member discs,
+// fixed walls (line segments) and the contact law of each material pair.
+//
+// Everything here is plain data so that the solver core builds without the case loader or
+// HDF5: a case file (run.cpp), a test or a benchmark fills a Scene and hands it to Simulation.
+// SI units throughout; masses, weights and inertias are per `thickness` metres out of plane,
+// springs (N/m) and dashpots (N s/m) are per contact, as Table 1 of Amamori et al. gives them.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "contact_law.hpp"
+
+namespace dem {
+
+/// Shape kinds of the narrow phase ([kind][kind] table in narrow_phase.hpp). Superquadrics come next.
+enum class ShapeKind : std::uint8_t { Disc = 0, Segment = 1 };
+inline constexpr int kShapeKinds = 2;
+
+/// Per-disc flags (cold in meaning, but read in the integration loop, hence one byte).
+enum ParticleFlag : std::uint8_t {
+  kFixed = 1,         // a ground element: never moves (inv_mass = inv_inertia = 0)
+  kLockRotation = 2,  // translates only (inv_inertia = 0)
+};
+
+/// Discs. Hot arrays, one entry per disc; 12 doubles + 2 ints + 1 byte = 105 bytes per disc.
+/// Members of a rigid body are discs too (body >= 0): the body integrates them and places them.
+struct Particles {
+  std::vector<double> x, y, theta;    // m, m, rad: position at whole steps
+  std::vector<double> vx, vy, omega;  // m/s, rad/s: velocity at half steps (t - dt/2 before a step)
+  std::vector<double> fx, fy, torque;  // N, N m: force accumulators of the current step
+  std::vector<double> radius;          // m
+  std::vector<double> inv_mass, inv_inertia;  // 1/kg, 1/(kg m^2); 0 for fixed, members and locks
+  std::vector<double> mass;                   // kg (per thickness): for weight, energy and dt check
+  std::vector<int> material;                  // index into Scene::materials
+  std::vector<int> body;                      // rigid body id, -1 for a free disc
+  std::vector<std::uint8_t> flags;            // ParticleFlag bits
+
+  std::size_t size() const { return x.size(); }
+  /// Append a disc of radius r and the given mass (kg per thickness); inertia m r^2 / 2.
+  std::size_t add(double x0, double y0, double r, double m, int mat, std::uint8_t fl = 0, int body_id = -1);
+  bool is_fixed(std::size_t i) const { return flags[i] & kFixed; }
+};
+
+/// A fixed wall: the segment from (x0, y0) to (x1, y1); both sides are solid to a disc.
+struct Segment {
+  double x0, y0, x1, y1;
+  int material;
+};
+
+/// A prescribed external force on a rigid body, added in the external-forces phase: a constant
+/// part plus a piecewise-linear history F(t) = (Fx, Fy, M) (zero outside the table's range).
+/// M is the moment about the body's centre of gravity, counter-clockwise positive.
+struct ForceHistory {
+  double fx = 0, fy = 0, moment = 0;   // N, N, N m (per thickness)
+  std::vector<double> t, hx, hy, hm;   // s; N, N, N m
+  bool empty() const { return t.empty() && fx == 0 && fy == 0 && moment == 0; }
+  /// Force and moment at time `time`: the constant part plus the linear interpolation.
+  void at(double time, double& Fx, double& Fy, double& M) const;
+};
+
+/// Rigid bodies (the caisson, clumps). Few, so one array each is fine; members are discs whose
+/// offsets in the body frame (at theta = 0) are stored here. Equivalent to the paper's member
+/// correction, eqs. (33)-(38), with the mass-weighted centre (SEED-NOTES misprint table).
+struct Bodies {
+  std::vector<double> x, y, theta, vx, vy, omega;  // centre of gravity; velocities at half steps
+  std::vector<double> fx, fy, torque;              // N, N m about the CoG: summed from members
+  std::vector<double> mass, inertia;               // kg, kg m^2 (of the real body, per thickness)
+  std::vector<std::uint8_t> lock_rotation;
+  std::vector<ForceHistory> forcing;               // external force (fluid or prescribed)
+  std::vector<double> ext_fx, ext_fy, ext_m;       // the external force of the last step (output)
+  std::vector<std::string> name;
+  std::vector<int> first_member, member_count;     // members are discs [first, first + count)
+  std::vector<double> member_dx, member_dy, member_dtheta;  // per disc (size = particles), body frame
+
+  std::size_t size() const { return x.size(); }
+};
+
+/// A material: a name and a density; the contact law lives with the pair of materials.
+struct Material {
+  std::string name;
+  double density = 2650;  // kg/m^3
+};
+
+/// Global settings of a run.
+struct Settings {
+  double dt = 2e-5;                 // s
+  double thickness = 1.0;           // m, out of plane
+  double gx = 0.0, gy = -9.81;      // m/s^2
+  double still_water_level = std::numeric_limits<double>::quiet_NaN();  // m; NaN: no water
+  double water_density = 1000.0;    // kg/m^3
+  double skin = 0.0;                // m, neighbour-list skin; 0: a tenth of the largest diameter
+  int threads = 1;                  // OpenMP threads over contacts
+};
+
+/// Everything a run needs, as plain data.
+struct Scene {
+  Settings settings;
+  std::vector<Material> materials;
+  PairLaws laws;  // per material pair (walls have materials too)
+  Particles particles;
+  Bodies bodies;
+  std::vector<Segment> walls;
+
+  int material_index(const std::string& name) const;  // -1 if unknown
+  /// Add a material and return its index (laws grow; set them after adding every material).
+  int add_material(const std::string& name, double density);
+  /// A disc of diameter d of material `mat`, mass from the density and thickness.
+  std::size_t add_disc(double x, double y, double d, int mat, std::uint8_t flags = 0);
+  /// A rigid body from member discs given in world coordinates (x, y, d); mass, centre and
+  /// inertia of the real body are given (they are not the sums over the members).
+  int add_body(const std::string& name, const std::vector<double>& mx, const std::vector<double>& my,
+               const std::vector<double>& md, int mat, double mass, double cx, double cy, double inertia);
+  void add_wall(double x0, double y0, double x1, double y1, int mat) { walls.push_back({x0, y0, x1, y1, mat}); }
+};
+
+}  // namespace dem

@@ -1,0 +1,52 @@
+// Broad phase: candidate pairs from a cell list with a skin (Verlet list), rebuilt only when a
+// disc has moved more than half the skin since the last build, so no contact can be missed in
+// between. Contact history (the tangential spring, eq. 15) lives with the pairs and is carried
+// across rebuilds by pair key (both lists are kept sorted by (i, j)).
+//
+// Excluded: pairs inside one rigid body, and pairs that can never move (two fixed discs, a fixed
+// disc and a wall). Cost: O(N) per build (counting sort into cells); O(N) check per step.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "model.hpp"
+
+namespace dem {
+
+/// Disc-disc candidate pairs, i < j, with their tangential spring history.
+struct DiscPairs {
+  std::vector<int> i, j;
+  std::vector<double> e_s;  // N: tangential spring force, eq. (15)
+  std::size_t size() const { return i.size(); }
+};
+
+/// Disc-wall candidate pairs (disc i, wall w), with their tangential spring history.
+struct WallPairs {
+  std::vector<int> i, w;
+  std::vector<double> e_s;  // N
+  std::size_t size() const { return i.size(); }
+};
+
+class NeighborList {
+ public:
+  /// Build (or rebuild) from the current positions; history of pairs that persist is kept.
+  void build(const Particles& p, const std::vector<Segment>& walls, double skin);
+  /// True when some disc moved more than skin/2 since the last build (or nothing was built).
+  bool needs_rebuild(const Particles& p) const;
+
+  DiscPairs discs;
+  WallPairs walls;
+  long builds() const { return builds_; }
+  double skin() const { return skin_; }
+
+ private:
+  long builds_ = 0;
+  double skin_ = 0;
+  std::vector<double> x_ref_, y_ref_;
+  // scratch kept between builds (no allocation after the first build of a given size)
+  std::vector<int> cell_of_, cell_start_, cell_items_, candidates_;
+  DiscPairs old_discs_;
+  WallPairs old_walls_;
+};
+
+}  // namespace dem

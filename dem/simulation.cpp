@@ -1,0 +1,70 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+
+#include "forcing.hpp"
+#include "gravity.hpp"
+#include "integrate.hpp"
+
+namespace dem {
+
+Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
+  double r_max = 0;
+  for (double r : scene_.particles.radius) r_max = std::max(r_max, r);
+  skin_ = scene_.settings.skin > 0 ? scene_.settings.skin : 0.2 * r_max;
+}
+
+void Simulation::step() {
+  broad_phase();
+  clear_forces();
+  contact_phase();
+  external_forces();
+  integrate();
+  t_ += scene_.settings.dt;
+  ++steps_;
+}
+
+void Simulation::broad_phase() {
+  if (neighbors_.needs_rebuild(scene_.particles)) neighbors_.build(scene_.particles, scene_.walls, skin_);
+}
+
+void Simulation::clear_forces() {
+  Particles& p = scene_.particles;
+  std::fill(p.fx.begin(), p.fx.end(), 0.0);
+  std::fill(p.fy.begin(), p.fy.end(), 0.0);
+  std::fill(p.torque.begin(), p.torque.end(), 0.0);
+  Bodies& b = scene_.bodies;
+  std::fill(b.fx.begin(), b.fx.end(), 0.0);
+  std::fill(b.fy.begin(), b.fy.end(), 0.0);
+  std::fill(b.torque.begin(), b.torque.end(), 0.0);
+}
+
+void Simulation::contact_phase() {
+  stats_ = contact_forces(scene_.particles, scene_.walls, scene_.laws, neighbors_, scene_.settings.dt);
+}
+
+void Simulation::external_forces() {
+  add_weight(scene_.particles, scene_.bodies, scene_.settings);
+  add_body_forcing(scene_.bodies, t_);
+}
+
+void Simulation::integrate() {
+  integrate_discs(scene_.particles, scene_.settings.dt);
+  integrate_bodies(scene_.particles, scene_.bodies, scene_.settings.dt);
+}
+
+double Simulation::kinetic_energy() const {
+  const Particles& p = scene_.particles;
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0.0) continue;
+    e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    if (p.inv_inertia[i] > 0) e += 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+  }
+  const Bodies& b = scene_.bodies;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    e += 0.5 * b.mass[k] * (b.vx[k] * b.vx[k] + b.vy[k] * b.vy[k]) + 0.5 * b.inertia[k] * b.omega[k] * b.omega[k];
+  return e;
+}
+
+}  // namespace dem

@@ -1,0 +1,53 @@
+// The DEM time loop. One step, as named phases (STYLE.md 1):
+//   broad phase      rebuild the neighbour list when a disc moved more than half the skin
+//   clear forces
+//   contact forces   narrow phase and the contact law, eqs. (9)-(20)      contact_forces.hpp
+//   external forces  weight, submerged weight; prescribed body forces      gravity.hpp, forcing.hpp
+//   integrate        central differences (3)-(8); rigid bodies (33)-(38)  integrate.hpp
+// Forces at t use positions x(t) and the lagged velocities v(t - dt/2).
+#pragma once
+#include "contact_forces.hpp"
+#include "model.hpp"
+#include "neighbor_list.hpp"
+
+namespace dem {
+
+class Simulation {
+ public:
+  explicit Simulation(Scene scene);
+
+  void step();
+  void advance(long steps) {
+    for (long k = 0; k < steps; ++k) step();
+  }
+
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  double dt() const { return scene_.settings.dt; }
+  Scene& scene() { return scene_; }
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return scene_.particles; }
+  const Bodies& bodies() const { return scene_.bodies; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  /// Contacts and overlap of the last step.
+  const ContactStats& contacts() const { return stats_; }
+  /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
+  /// from the half-step velocities.
+  double kinetic_energy() const;
+
+ private:
+  void broad_phase();
+  void clear_forces();
+  void contact_phase();
+  void external_forces();
+  void integrate();
+
+  Scene scene_;
+  NeighborList neighbors_;
+  ContactStats stats_;
+  double skin_ = 0;
+  double t_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace dem

@@ -1,0 +1,81 @@
+#include "stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace dem {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+double critical_dt(double m_eff, double k, double c) {
+  if (k <= 0 || !(m_eff < kInf)) return kInf;
+  const double zeta = c / (2.0 * std::sqrt(m_eff * k));
+  return 2.0 * std::sqrt(m_eff / k) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+StabilityReport stability_report(const Scene& s) {
+  const int nm = static_cast<int>(s.materials.size());
+  // Per material: lightest mover (normal and tangential effective mass) and whether it has
+  // immobile members (fixed discs, walls) that a mover can hit.
+  std::vector<double> m_n(nm, kInf), m_s(nm, kInf);
+  std::vector<char> present(nm, 0);
+  const Particles& p = s.particles;
+  const Bodies& B = s.bodies;
+  std::vector<double> body_reach(B.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.body[i] >= 0) {
+      const auto b = static_cast<std::size_t>(p.body[i]);
+      body_reach[b] = std::max(body_reach[b], std::hypot(B.member_dx[i], B.member_dy[i]) + p.radius[i]);
+    }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int a = p.material[i];
+    present[a] = 1;
+    double mn = kInf, ms = kInf;
+    if (p.body[i] >= 0) {
+      const auto b = static_cast<std::size_t>(p.body[i]);
+      mn = B.mass[b];
+      const double R = body_reach[b];
+      ms = B.lock_rotation[b] ? mn : 1.0 / (1.0 / mn + R * R / B.inertia[b]);
+    } else if (p.inv_mass[i] > 0) {
+      mn = 1.0 / p.inv_mass[i];
+      ms = 1.0 / (p.inv_mass[i] + p.radius[i] * p.radius[i] * p.inv_inertia[i]);
+    }
+    m_n[a] = std::min(m_n[a], mn);
+    m_s[a] = std::min(m_s[a], ms);
+  }
+  for (const Segment& w : s.walls) present[w.material] = 1;
+
+  StabilityReport rep;
+  rep.dt_crit = kInf;
+  auto combine = [](double x, double y) { return 1.0 / (1.0 / x + 1.0 / y); };  // 1/inf = 0
+  for (int a = 0; a < nm; ++a)
+    for (int b = a; b < nm; ++b) {
+      if (!present[a] || !present[b] || (!(m_n[a] < kInf) && !(m_n[b] < kInf))) continue;
+      const PairLaw& L = s.laws(a, b);
+      PairStability ps;
+      ps.a = a, ps.b = b;
+      ps.label = s.materials[a].name + "-" + s.materials[b].name;
+      // Two movers of the lighter kind meet: combine; a mover meets an immobile partner: its mass.
+      ps.m_n = (m_n[a] < kInf && m_n[b] < kInf) ? combine(m_n[a], m_n[b]) : std::min(m_n[a], m_n[b]);
+      ps.m_s = (m_s[a] < kInf && m_s[b] < kInf) ? combine(m_s[a], m_s[b]) : std::min(m_s[a], m_s[b]);
+      ps.zeta_n = L.c_n / (2.0 * std::sqrt(ps.m_n * L.k_n));
+      ps.zeta_s = L.k_s > 0 ? L.c_s / (2.0 * std::sqrt(ps.m_s * L.k_s)) : 0.0;
+      ps.dt_n = critical_dt(ps.m_n, L.k_n, L.c_n);
+      ps.dt_s = L.tangential == TangentialModel::None ? kInf : critical_dt(ps.m_s, L.k_s, L.c_s);
+      const double omega = std::sqrt(L.k_n / ps.m_n), z = ps.zeta_n;
+      ps.t_contact = z < 1 ? std::numbers::pi / (omega * std::sqrt(1 - z * z)) : kInf;
+      ps.restitution = z < 1 ? std::exp(-std::numbers::pi * z / std::sqrt(1 - z * z)) : 0.0;
+      rep.pairs.push_back(ps);
+      if (ps.dt_crit() < rep.dt_crit) {
+        rep.dt_crit = ps.dt_crit();
+        rep.limiting = static_cast<int>(rep.pairs.size()) - 1;
+      }
+    }
+  return rep;
+}
+
+}  // namespace dem

@@ -1,0 +1,111 @@
+// Rigid bodies and resting contact.
+// - A body drifting free of contacts conserves momentum and angular momentum to round-off, and
+//   its members stay rigid (central differences with no force are exact for uniform motion).
+// - Two clumps and a free disc colliding: total linear momentum is conserved to round-off
+//   (contact forces are equal and opposite; gravity off).
+// - A column of discs resting on a wall stays at rest: no creep over 1e5 steps (the static
+//   solution of the linear springs is an exact fixed point of the scheme once the oscillation
+//   from the start has been damped).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scenes.hpp"
+#include "simulation.hpp"
+
+namespace dem {
+namespace {
+
+Scene clump_scene(double gx, double gy) {
+  Scene s = two_material_scene(table1_rubble_caisson(), 2e-5, gx, gy);
+  return s;
+}
+
+TEST(RigidBody, FreeDriftConservesMomentumAndAngularMomentum) {
+  Scene s = clump_scene(0, 0);
+  const int b = add_rectangle_body(s, "caisson", 0.0, 0.0, 0.4, 0.4, 0.02, 0, 280.0, 0.2, 0.15,
+                                   280.0 * (0.16 + 0.16) / 12);
+  s.bodies.vx[b] = 0.3, s.bodies.vy[b] = -0.1, s.bodies.omega[b] = 0.7;
+  Simulation sim(std::move(s));
+  const Bodies& B = sim.bodies();
+  auto L = [&] { return B.inertia[0] * B.omega[0] + B.mass[0] * (B.x[0] * B.vy[0] - B.y[0] * B.vx[0]); };
+  const double px0 = B.mass[0] * B.vx[0], py0 = B.mass[0] * B.vy[0], L0 = L();
+  const Particles& p = sim.particles();
+  const int m0 = B.first_member[0], m1 = m0 + B.member_count[0] - 1;
+  const double span0 = std::hypot(p.x[m1] - p.x[m0], p.y[m1] - p.y[m0]);
+  sim.advance(20000);
+  EXPECT_GT(std::abs(B.theta[0]), 0.2);  // it really turned
+  EXPECT_NEAR(B.mass[0] * B.vx[0], px0, 1e-12 * std::abs(px0));
+  EXPECT_NEAR(B.mass[0] * B.vy[0], py0, 1e-12 * std::abs(py0));
+  EXPECT_NEAR(L(), L0, 1e-10 * std::abs(L0));
+  EXPECT_NEAR(std::hypot(p.x[m1] - p.x[m0], p.y[m1] - p.y[m0]), span0, 1e-12);
+  // members move with the body: member velocity = V + Omega x r
+  const double rx = p.x[m1] - B.x[0], ry = p.y[m1] - B.y[0];
+  EXPECT_NEAR(p.vx[m1], B.vx[0] - B.omega[0] * ry, 1e-12);
+  EXPECT_NEAR(p.vy[m1], B.vy[0] + B.omega[0] * rx, 1e-12);
+}
+
+TEST(RigidBody, CollisionConservesLinearMomentum) {
+  Scene s = clump_scene(0, 0);
+  const double d = 0.03, m = 2650 * std::numbers::pi * 0.25 * d * d;
+  const int a = s.add_body("a", {0.0, 0.03}, {0.0, 0.0}, {d, d}, 0, 2 * m, 0.015, 0.0, 0.01);
+  const int b = s.add_body("b", {0.08, 0.08}, {0.005, 0.035}, {d, d}, 0, 3 * m, 0.08, 0.02, 0.02);
+  const std::size_t i = s.add_disc(0.05, -0.04, d, 0);
+  s.bodies.vx[a] = 0.5, s.bodies.omega[a] = 2.0, s.bodies.vx[b] = -0.3;
+  s.particles.vy[i] = 0.4;
+  Simulation sim(std::move(s));
+  auto momentum = [&](double& px, double& py) {
+    const Bodies& B = sim.bodies();
+    const Particles& p = sim.particles();
+    px = py = 0;
+    for (std::size_t k = 0; k < B.size(); ++k) px += B.mass[k] * B.vx[k], py += B.mass[k] * B.vy[k];
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (p.inv_mass[k] > 0) px += p.mass[k] * p.vx[k], py += p.mass[k] * p.vy[k];
+  };
+  double px0, py0, px, py;
+  momentum(px0, py0);
+  long touching = 0;
+  for (int k = 0; k < 10000; ++k) {
+    sim.step();
+    touching += sim.contacts().contacts;
+  }
+  momentum(px, py);
+  EXPECT_GT(touching, 100);  // they did collide
+  EXPECT_NEAR(px, px0, 1e-12);
+  EXPECT_NEAR(py, py0, 1e-12);
+}
+
+TEST(RestingContact, ColumnOfDiscsDoesNotCreep) {
+  // Ten discs stacked on a floor under gravity, the stiff rubble law (Table 1 springs x100,
+  // dashpots x10; with Table 1's own springs the bottom contact would take 10 m g / k_n = 3 cm,
+  // a whole diameter). Contact k carries (10 - k) m g. After settling, 1e5 more steps must not
+  // move them.
+  const PairLaw stiff = stiffened(table1_rubble_rubble(), 100);
+  const double k_n = stiff.k_n;
+  Scene s = two_material_scene(stiff, 2e-5, 0, -9.81);
+  const double d = 0.03, m = 2650 * std::numbers::pi * 0.25 * d * d;
+  s.add_wall(-1, 0, 1, 0, 1);
+  double y = 0.5 * d - 10 * m * 9.81 / k_n;
+  for (int k = 0; k < 10; ++k) {
+    s.add_disc(0.0, y, d, 0);
+    y += d - (9 - k) * m * 9.81 / k_n;  // start near the static overlaps
+  }
+  Simulation sim(std::move(s));
+  sim.advance(50000);  // settle (1 s)
+  const std::vector<double> x0 = sim.particles().x, y0 = sim.particles().y;
+  sim.advance(100000);
+  double drift = 0, speed = 0;
+  for (std::size_t k = 0; k < x0.size(); ++k) {
+    drift = std::max(drift, std::hypot(sim.particles().x[k] - x0[k], sim.particles().y[k] - y0[k]));
+    speed = std::max(speed, std::hypot(sim.particles().vx[k], sim.particles().vy[k]));
+  }
+  EXPECT_LT(drift, 1e-9);
+  EXPECT_LT(speed, 1e-9);
+  EXPECT_LT(sim.kinetic_energy(), 1e-15);
+  // the bottom contact carries the whole column's weight: overlap 10 m g / k_n
+  EXPECT_NEAR(0.5 * d - sim.particles().y[0], 10 * m * 9.81 / k_n, 1e-9);
+}
+
+}  // namespace
+}  // namespace dem
