@@ -1,5 +1,16 @@
 add_library(flume_schema STATIC schema.cpp)
 target_link_libraries(flume_schema PUBLIC cosim_shared)
 
-add_executable(flume main.cpp)
-target_link_libraries(flume PRIVATE cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
+# The solver core: plain config structs in, arrays out (no case files, no HDF5).
+add_library(flume_core STATIC
+  grid.cpp plic.cpp favor.cpp vof.cpp poisson.cpp
+  advection.cpp viscosity.cpp gravity.cpp
+  flume.cpp probes.cpp)
+target_include_directories(flume_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shared)
+target_link_libraries(flume_core PUBLIC Eigen3::Eigen PRIVATE cosim_flags)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(flume_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+add_executable(flume main.cpp run.cpp)
+target_link_libraries(flume PRIVATE flume_core cosim_schema cosim_shared CLI11::CLI11 cosim_flags)

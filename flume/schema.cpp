@@ -1,10 +1,83 @@
-// Keys of the [flume] section of a case file.
+// Keys of the [flume] section of a case file. flume/run.cpp maps them onto flume::Config.
 #include "cosim/case.hpp"
 
 namespace cosim {
 
 void declare_flume_keys(Schema& s) {
-  s.section("flume", "The flume solver.");
+  s.section("flume", "The flume solver: 2-D Navier-Stokes, water and air, VOF free surface.");
+
+  s.section("flume.grid", "Staggered Cartesian grid from piecewise-uniform blocks per axis.", false);
+  s.table("flume.grid.x", 3, "m", Range::any(),
+          "Blocks along x, rows [x0, x1, dx]: cells of size dx from x0 to x1; blocks follow each other.");
+  s.table("flume.grid.y", 3, "m", Range::any(), "Blocks along y, rows [y0, y1, dy], as flume.grid.x.");
+  s.integer("flume.grid.refine", 1, "-", Range::closed(1, 64), "Every grid spacing is divided by this factor.");
+
+  s.section("flume.time", "Time step: adaptive from the stability limits of every term, or fixed.", false);
+  s.real("flume.time.cfl", 0.5, "-", Range{0.0, 0.5, true, false},
+         "Courant number limit per direction, |u| dt / dx (open fractions included); <= 0.5 keeps 0 <= F <= 1.");
+  s.real("flume.time.dt_initial", 1e-4, "s", Range::positive(), "First time step (adaptive dt).");
+  s.real("flume.time.dt_max", 0.01, "s", Range::positive(), "Largest time step (adaptive dt).");
+  s.real("flume.time.dt_growth", 1.1, "-", Range::closed(1.0, 2.0),
+         "Largest ratio of a time step to the one before (adaptive dt).");
+  s.real("flume.time.dt", 0.0, "s", Range::non_negative(),
+         "Fixed time step; 0: adaptive. A fixed step above a stability limit is refused with that limit.");
+
+  s.section("flume.water", "Water: the heavy phase.", false);
+  s.real("flume.water.density", 1000.0, "kg/m^3", Range::positive(), "Density of water.");
+  s.real("flume.water.viscosity", 1e-6, "m^2/s", Range::non_negative(), "Kinematic viscosity of water.");
+  s.section("flume.air", "Air: the light phase, computed as a fluid (trapped air, impact pressures).", false);
+  s.real("flume.air.density", 1.0, "kg/m^3", Range::positive(), "Density of air.");
+  s.real("flume.air.viscosity", 1.48e-5, "m^2/s", Range::non_negative(), "Kinematic viscosity of air.");
+  s.real("flume.gravity", 9.81, "m/s^2", Range::non_negative(), "Gravitational acceleration, acting in -y.");
+
+  s.section("flume.boundary", "Boundary kind of each side of the domain.", false);
+  const std::vector<std::string> kinds{"no-slip", "free-slip", "open"};
+  const char* doc = "no-slip or free-slip wall, or open (p = 0 outside, zero-gradient velocity: outflow).";
+  s.option("flume.boundary.left", "no-slip", kinds, std::string("Left side (x min): ") + doc);
+  s.option("flume.boundary.right", "no-slip", kinds, std::string("Right side (x max): ") + doc);
+  s.option("flume.boundary.bottom", "no-slip", kinds, std::string("Bottom (y min): ") + doc);
+  s.option("flume.boundary.top", "open", kinds, std::string("Top (y max): ") + doc);
+
+  s.section("flume.initial",
+            "Water at rest below a level at t = 0; with an amplitude, the level is "
+            "level + amplitude cos(2 pi (x - x_crest) / wavelength) (a standing wave released from rest).");
+  s.real("flume.initial.level", std::nullopt, "m", Range::any(), "Still-water level (y of the surface).");
+  s.real("flume.initial.amplitude", 0.0, "m", Range::any(), "Amplitude of a cosine initial surface.");
+  s.real("flume.initial.wavelength", 1.0, "m", Range::positive(), "Wavelength of the cosine surface.");
+  s.real("flume.initial.x_crest", 0.0, "m", Range::any(), "x of a crest of the cosine surface.");
+  s.table_array("flume.initial_box", "A rectangle of water at rest at t = 0 (a dam-break column).");
+  s.real("flume.initial_box[].x0", std::nullopt, "m", Range::any(), "Left side.");
+  s.real("flume.initial_box[].x1", std::nullopt, "m", Range::any(), "Right side.");
+  s.real("flume.initial_box[].y0", std::nullopt, "m", Range::any(), "Bottom.");
+  s.real("flume.initial_box[].y1", std::nullopt, "m", Range::any(), "Top.");
+
+  s.table("flume.bed", 2, "m", Range::any(),
+          "Bed profile, rows [x, y] with x ascending; solid below it, cut into partial cells (volume and face "
+          "fractions), so a slope is smooth, not a staircase. Left out: the bottom of the grid.")
+      .optional();
+  s.table_array("flume.obstacle", "A solid polygon (a structure) cut into partial cells. Obstacles must not overlap.");
+  s.table("flume.obstacle[].polygon", 2, "m", Range::any(), "Vertices [x, y] of the polygon, in order.");
+
+  s.table_array("flume.probe", "A wave gauge: surface elevation eta(t) from the water in the column at x.");
+  s.real("flume.probe[].x", std::nullopt, "m", Range::any(), "Position of the gauge.");
+  s.real("flume.still_level", std::nullopt, "m", Range::any(),
+         "Level the gauges measure eta from; default flume.initial.level when given, else 0.")
+      .optional();
+
+  s.section("flume.solver", "Pressure Poisson solve and VOF numerics.", false);
+  s.option("flume.solver.poisson", "mg-cg", {"mg-cg", "jacobi-cg", "eigen-ic-cg"},
+           "mg-cg: CG with a geometric multigrid V-cycle; jacobi-cg; eigen-ic-cg: Eigen's CG with incomplete "
+           "Cholesky (a reference, slower).");
+  s.real("flume.solver.tolerance", 1e-10, "-", Range::open(0.0, 1e-2),
+         "Relative residual of the pressure solve; tight, or the water volume drifts.");
+  s.integer("flume.solver.max_iterations", 500, "-", Range::closed(1, 100000), "Iterations before the run fails.");
+  s.integer("flume.solver.threads", 0, "-", Range::closed(0, 256), "OpenMP threads; 0: OMP_NUM_THREADS or all cores.");
+
+  s.section("flume.output", "What the flume writes to flume.h5.", false);
+  s.real("flume.output.fields_interval", 0.05, "s", Range::positive(),
+         "Simulated time between snapshots of F, u, v, p in /fields (the steps land on them).");
+  s.real("flume.output.probe_interval", 0.0, "s", Range::non_negative(),
+         "Simulated time between rows of /probes; 0: every step.");
 }
 
 }  // namespace cosim

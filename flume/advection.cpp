@@ -1,0 +1,149 @@
+// Momentum advection, u . grad u, on the MAC grid; its stability limit is the CFL condition.
+//
+//   a_u = -(1/V) sum_sides U_s (u_s - u_P) L_s      (finite-volume advective form)
+//
+// over the four sides of the u (or v) control volume: U_s the transport velocity interpolated to
+// the side, u_s the advected velocity reconstructed there from the upwind side with a van Leer
+// (1974) limited slope (harmonic mean of the one-sided slopes, zero at an extremum): second order
+// where smooth, bounded at fronts and jets. Written as differences to u_P it is the conservative
+// flux form minus u_P div(U), so it stays bounded where the interpolated U is not divergence-free.
+// Stability: |u| dt A / (Vc dx) <= cfl per direction, the same Courant number the VOF sweeps need
+// (<= 1/2). Units: m/s^2.
+#include <algorithm>
+#include <cmath>
+
+#include "flume.hpp"
+#include "parallel.hpp"
+
+namespace flume {
+
+namespace {
+inline double van_leer(double a, double b) { return a * b > 0 ? 2 * a * b / (a + b) : 0.0; }
+
+class Advection final : public MomentumTerm {
+ public:
+  const char* name() const override { return "cfl"; }
+
+  double max_dt(const Flume& fl) const override {
+    const double co = fl.courant(1.0);  // Courant number per unit dt
+    return co > 0 ? fl.config().numerics.cfl / co : std::numeric_limits<double>::infinity();
+  }
+
+  void add(const Flume& fl, std::vector<double>& au, std::vector<double>& av) override {
+    const Grid& g = fl.grid();
+    const Fields& f = fl.fields();
+    const Apertures& ap = fl.apertures();
+    const int nx = g.nx, ny = g.ny;
+    const auto& u = f.u;
+    const auto& v = f.v;
+    // slope of u along x at x-face (i, j), between the neighbouring faces; 0 at the ends
+    auto su_x = [&](int i, int j) {
+      if (i <= 0 || i >= nx) return 0.0;
+      const int k = g.fx(i, j);
+      return van_leer((u[k] - u[k - 1]) / g.dx[i - 1], (u[k + 1] - u[k]) / g.dx[i]);
+    };
+    auto su_y = [&](int i, int j) {
+      if (j <= 0 || j >= ny - 1) return 0.0;
+      const int k = g.fx(i, j);
+      return van_leer((u[k] - u[k - (nx + 1)]) / g.dyv[j], (u[k + (nx + 1)] - u[k]) / g.dyv[j + 1]);
+    };
+    auto sv_y = [&](int i, int j) {
+      if (j <= 0 || j >= ny) return 0.0;
+      const int k = g.fy(i, j);
+      return van_leer((v[k] - v[k - nx]) / g.dy[j - 1], (v[k + nx] - v[k]) / g.dy[j]);
+    };
+    auto sv_x = [&](int i, int j) {
+      if (i <= 0 || i >= nx - 1) return 0.0;
+      const int k = g.fy(i, j);
+      return van_leer((v[k] - v[k - 1]) / g.dxu[i], (v[k + 1] - v[k]) / g.dxu[i + 1]);
+    };
+
+    // u-equation, interior x-faces
+    for_rows(ny, long(nx) * ny, [&](int j) {
+      for (int i = 1; i < nx; ++i) {
+        const int k = g.fx(i, j);
+        if (ap.Ax[k] == 0.0) continue;
+        const double uP = u[k];
+        const double hx = g.dxu[i], hy = g.dy[j];
+        double s = 0;
+        {  // east side, at the centre of cell i
+          const double U = 0.5 * (u[k] + u[k + 1]);
+          const double us = U > 0 ? uP + su_x(i, j) * 0.5 * g.dx[i] : u[k + 1] - su_x(i + 1, j) * 0.5 * g.dx[i];
+          s += U * (us - uP) * hy;
+        }
+        {  // west side, at the centre of cell i-1
+          const double U = 0.5 * (u[k - 1] + u[k]);
+          const double us = U > 0 ? u[k - 1] + su_x(i - 1, j) * 0.5 * g.dx[i - 1] : uP - su_x(i, j) * 0.5 * g.dx[i - 1];
+          s -= U * (us - uP) * hy;
+        }
+        const double w = g.dx[i - 1] / (g.dx[i - 1] + g.dx[i]);
+        {  // north side, at yf[j+1]
+          const double V = (1 - w) * v[g.fy(i - 1, j + 1)] + w * v[g.fy(i, j + 1)];
+          if (V != 0.0) {
+            double us;
+            if (V > 0 || j + 1 >= ny) us = uP + su_y(i, j) * (g.yf[j + 1] - g.yc[j]);
+            else us = u[k + nx + 1] - su_y(i, j + 1) * (g.yc[j + 1] - g.yf[j + 1]);
+            s += V * (us - uP) * hx;
+          }
+        }
+        {  // south side, at yf[j]
+          const double V = (1 - w) * v[g.fy(i - 1, j)] + w * v[g.fy(i, j)];
+          if (V != 0.0) {
+            double us;
+            if (V < 0 || j == 0) us = uP - su_y(i, j) * (g.yc[j] - g.yf[j]);
+            else us = u[k - (nx + 1)] + su_y(i, j - 1) * (g.yf[j] - g.yc[j - 1]);
+            s -= V * (us - uP) * hx;
+          }
+        }
+        au[k] -= s / (hx * hy);
+      }
+    });
+
+    // v-equation, interior y-faces
+    for_rows(ny - 1, long(nx) * ny, [&](int jm) {
+      const int j = jm + 1;
+      for (int i = 0; i < nx; ++i) {
+        const int k = g.fy(i, j);
+        if (ap.Ay[k] == 0.0) continue;
+        const double vP = v[k];
+        const double hx = g.dx[i], hy = g.dyv[j];
+        double s = 0;
+        {  // north side, at the centre of cell row j
+          const double V = 0.5 * (v[k] + v[k + nx]);
+          const double vs = V > 0 ? vP + sv_y(i, j) * 0.5 * g.dy[j] : v[k + nx] - sv_y(i, j + 1) * 0.5 * g.dy[j];
+          s += V * (vs - vP) * hx;
+        }
+        {  // south side, at the centre of row j-1
+          const double V = 0.5 * (v[k - nx] + v[k]);
+          const double vs = V > 0 ? v[k - nx] + sv_y(i, j - 1) * 0.5 * g.dy[j - 1] : vP - sv_y(i, j) * 0.5 * g.dy[j - 1];
+          s -= V * (vs - vP) * hx;
+        }
+        const double w = g.dy[j - 1] / (g.dy[j - 1] + g.dy[j]);
+        {  // east side, at xf[i+1]
+          const double U = (1 - w) * u[g.fx(i + 1, j - 1)] + w * u[g.fx(i + 1, j)];
+          if (U != 0.0) {
+            double vs;
+            if (U > 0 || i + 1 >= nx) vs = vP + sv_x(i, j) * (g.xf[i + 1] - g.xc[i]);
+            else vs = v[k + 1] - sv_x(i + 1, j) * (g.xc[i + 1] - g.xf[i + 1]);
+            s += U * (vs - vP) * hy;
+          }
+        }
+        {  // west side, at xf[i]
+          const double U = (1 - w) * u[g.fx(i, j - 1)] + w * u[g.fx(i, j)];
+          if (U != 0.0) {
+            double vs;
+            if (U < 0 || i == 0) vs = vP - sv_x(i, j) * (g.xc[i] - g.xf[i]);
+            else vs = v[k - 1] + sv_x(i - 1, j) * (g.xf[i] - g.xc[i - 1]);
+            s -= U * (vs - vP) * hy;
+          }
+        }
+        av[k] -= s / (hx * hy);
+      }
+    });
+  }
+};
+}  // namespace
+
+std::unique_ptr<MomentumTerm> make_advection() { return std::make_unique<Advection>(); }
+
+}  // namespace flume

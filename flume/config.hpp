@@ -1,0 +1,68 @@
+// Plain description of a flume: grid, fluids, boundaries, initial water, obstacles, numerics.
+// The solver core takes this struct and nothing else (no TOML, no HDF5); flume/run.cpp fills it
+// from a case file, the tests fill it directly.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+namespace flume {
+
+/// One uniform block of an axis: cells of size `d` from `x0` to `x1` (m). Blocks are contiguous.
+struct Block {
+  double x0 = 0, x1 = 0, d = 0;
+};
+
+struct GridSpec {
+  std::vector<Block> x, y;  // piecewise-uniform blocks per axis
+  int refine = 1;           // every spacing divided by this factor
+};
+
+struct Fluid {
+  double rho = 1000.0;  // kg/m^3
+  double nu = 1e-6;     // m^2/s, kinematic viscosity
+};
+
+enum class BoundaryKind { NoSlip, FreeSlip, Open };
+enum Side { kLeft = 0, kRight = 1, kBottom = 2, kTop = 3 };
+
+/// A polygon (m), counter-clockwise or clockwise; the solid region of an obstacle.
+using Polygon = std::vector<std::array<double, 2>>;
+
+/// Initial water: everything below `level` (if set), plus boxes. With `amplitude` the level is
+/// level + amplitude cos(2 pi (x - x_crest) / wavelength) (a standing wave at rest).
+struct InitialWater {
+  bool has_level = false;
+  double level = 0.0;  // m
+  double amplitude = 0.0, wavelength = 1.0, x_crest = 0.0;
+  std::vector<std::array<double, 4>> boxes;  // x0, x1, y0, y1 (m)
+};
+
+struct Numerics {
+  double cfl = 0.5;          // per-direction Courant number limit (<= 0.5 keeps 0 <= F <= 1)
+  double dt_initial = 1e-4;  // s, first step
+  double dt_max = 0.01;      // s
+  double dt_growth = 1.1;    // largest ratio of one step to the previous
+  double dt_fixed = 0.0;     // s; > 0: fixed step, refused if above a stability limit
+  double poisson_tol = 1e-10;   // relative residual of the pressure solve
+  int poisson_max_iter = 500;
+  std::string poisson_solver = "mg-cg";  // "mg-cg" | "jacobi-cg" | "eigen-ic-cg"
+  double vof_clip = 1e-12;    // |F| and |1 - F| below this are set to 0 / 1 (logged)
+  int threads = 0;            // OpenMP threads; 0: the runtime's default
+};
+
+struct Config {
+  GridSpec grid;
+  Fluid water{1000.0, 1e-6};
+  Fluid air{1.0, 1.48e-5};
+  bool air_phase = true;             // water + air (one-fluid); the only model for now
+  std::array<double, 2> gravity{0.0, -9.81};  // m/s^2
+  std::array<BoundaryKind, 4> boundary{BoundaryKind::NoSlip, BoundaryKind::NoSlip, BoundaryKind::NoSlip,
+                                       BoundaryKind::NoSlip};
+  InitialWater water_init;
+  std::vector<double> bed_x, bed_y;  // bed profile, piecewise linear (m); empty: flat bottom of the grid
+  std::vector<Polygon> obstacles;
+  Numerics numerics;
+};
+
+}  // namespace flume

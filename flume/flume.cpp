@@ -1,0 +1,377 @@
+#include "flume.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "cosim/errors.hpp"
+
+namespace flume {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Limits besides the terms' own, in the order they follow the terms in limit_names().
+enum ExtraLimit { kMaxDt = 0, kGrowth, kInitial, kStop, kFixed, kExtraCount };
+const char* kExtraNames[kExtraCount] = {"max dt", "growth", "initial dt", "output time", "fixed dt"};
+}  // namespace
+
+Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.poisson_solver) {
+  grid_ = make_grid(cfg_.grid);
+  std::vector<Polygon> solids = cfg_.obstacles;
+  if (!cfg_.bed_x.empty())
+    solids.push_back(bed_polygon(cfg_.bed_x, cfg_.bed_y, grid_.xf.front(), grid_.xf.back(), grid_.yf.front()));
+  ap_ = cut_cells(grid_, solids);
+  // Faces on the sides of the domain are closed unless the side is open; a wall is a boundary
+  // kind, not an aperture, so only the velocity there is fixed (below).
+  const int nx = grid_.nx, ny = grid_.ny;
+  f_.F.assign(grid_.cells(), 0.0);
+  f_.p.assign(grid_.cells(), 0.0);
+  f_.rho.assign(grid_.cells(), cfg_.air.rho);
+  f_.mu.assign(grid_.cells(), cfg_.air.rho * cfg_.air.nu);
+  f_.u.assign(grid_.nfx(), 0.0);
+  f_.v.assign(grid_.nfy(), 0.0);
+  f_.rho_u.assign(grid_.nfx(), cfg_.air.rho);
+  f_.rho_v.assign(grid_.nfy(), cfg_.air.rho);
+  au_.assign(grid_.nfx(), 0.0);
+  av_.assign(grid_.nfy(), 0.0);
+  b_.assign(grid_.cells(), 0.0);
+  A_.resize(nx, ny);
+
+  terms_.push_back(make_advection());
+  terms_.push_back(make_viscosity());
+  terms_.push_back(make_gravity());
+  for (const auto& t : terms_) limit_names_.emplace_back(t->name());
+  for (const char* n : kExtraNames) limit_names_.emplace_back(n);
+
+  vof_ = std::make_unique<Vof>(grid_, ap_, cfg_.boundary, cfg_.numerics.vof_clip);
+  init_water();
+  update_properties();
+  init_pressure();
+  log_.volume = water_volume();
+
+  if (cfg_.numerics.dt_fixed > 0) {
+    const auto lim = stability_limits();
+    for (std::size_t k = 0; k < lim.size(); ++k)
+      if (cfg_.numerics.dt_fixed > lim[k]) {
+        std::ostringstream m;
+        m << "fixed dt " << cfg_.numerics.dt_fixed << " s is above the stability limit of " << limit_names_[k]
+          << ": " << lim[k] << " s";
+        throw cosim::InputError(m.str());
+      }
+  }
+}
+
+Flume::~Flume() = default;
+
+// ---------------------------------------------------------------------------------------------
+// The step.
+
+void Flume::step() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double dt = limit_dt();
+  log_.max_courant = courant(dt);
+  advect_vof(dt);
+  update_properties();
+  predict(dt);
+  project(dt);
+  correct(dt);
+  t_ += dt;
+  ++log_.step;
+  log_.t = t_;
+  log_.dt = dt;
+  log_.volume = water_volume();
+  log_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<double> Flume::stability_limits() const {
+  std::vector<double> lim;
+  for (const auto& t : terms_) lim.push_back(t->max_dt(*this));
+  return lim;
+}
+
+double Flume::limit_dt() {
+  const Numerics& n = cfg_.numerics;
+  std::vector<double> lim = stability_limits();
+  const std::size_t nt = lim.size();
+  double dt;
+  int which;
+  if (n.dt_fixed > 0) {
+    for (std::size_t k = 0; k < nt; ++k)
+      if (n.dt_fixed > lim[k] * (1 + 1e-12)) {
+        std::ostringstream m;
+        m << "t = " << t_ << " s: fixed dt " << n.dt_fixed << " s is above the stability limit of "
+          << limit_names_[k] << ": " << lim[k] << " s (use adaptive dt: flume.time.dt = 0)";
+        throw cosim::RunError(m.str());
+      }
+    dt = n.dt_fixed;
+    which = int(nt) + kFixed;
+  } else {
+    lim.push_back(n.dt_max);
+    lim.push_back(first_ ? kInf : n.dt_growth * dt_prev_);
+    lim.push_back(first_ ? n.dt_initial : kInf);
+    const auto it = std::min_element(lim.begin(), lim.end());
+    dt = *it;
+    which = int(it - lim.begin());
+  }
+  if (!(dt > 0) || !std::isfinite(dt)) throw cosim::RunError("no stable time step at t = " + std::to_string(t_) + " s");
+  dt_prev_ = dt;
+  first_ = false;
+  if (next_stop_ > t_ && t_ + dt > next_stop_ - 1e-12 * std::max(1.0, next_stop_)) {
+    dt = next_stop_ - t_;
+    which = int(nt) + kStop;
+  }
+  log_.limit = which;
+  return dt;
+}
+
+void Flume::advect_vof(double dt) {
+  log_.vof_clipped = vof_->advect(f_.F, f_.u, f_.v, dt, log_.step % 2 == 0);
+}
+
+void Flume::update_properties() {
+  const double rw = cfg_.water.rho, ra = cfg_.air.rho;
+  const double mw = rw * cfg_.water.nu, ma = ra * cfg_.air.nu;
+  const int nx = grid_.nx, ny = grid_.ny;
+  for (int c = 0; c < grid_.cells(); ++c) {
+    const double F = f_.F[c];
+    f_.rho[c] = F * rw + (1 - F) * ra;
+    f_.mu[c] = F * mw + (1 - F) * ma;
+  }
+  if (!f_.nut.empty())
+    for (int c = 0; c < grid_.cells(); ++c) f_.mu[c] += f_.rho[c] * f_.nut[c];
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const int l = grid_.c(std::max(i - 1, 0), j), r = grid_.c(std::min(i, nx - 1), j);
+      f_.rho_u[grid_.fx(i, j)] = 0.5 * (f_.rho[l] + f_.rho[r]);
+    }
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int b = grid_.c(i, std::max(j - 1, 0)), t = grid_.c(i, std::min(j, ny - 1));
+      f_.rho_v[grid_.fy(i, j)] = 0.5 * (f_.rho[b] + f_.rho[t]);
+    }
+}
+
+void Flume::predict(double dt) {
+  std::fill(au_.begin(), au_.end(), 0.0);
+  std::fill(av_.begin(), av_.end(), 0.0);
+  for (const auto& t : terms_) t->add(*this, au_, av_);
+  for (std::size_t k = 0; k < f_.u.size(); ++k) f_.u[k] += dt * au_[k];
+  for (std::size_t k = 0; k < f_.v.size(); ++k) f_.v[k] += dt * av_[k];
+  apply_velocity_boundaries(f_.u, f_.v);
+}
+
+// Normal velocity on the sides: 0 on a wall (a moving wall, later, sets its own), the inner
+// neighbour's on an open side (zero gradient; the projection then lets the flow through).
+void Flume::apply_velocity_boundaries(std::vector<double>& u, std::vector<double>& v) const {
+  const int nx = grid_.nx, ny = grid_.ny;
+  for (int j = 0; j < ny; ++j) {
+    u[grid_.fx(0, j)] = cfg_.boundary[kLeft] == BoundaryKind::Open ? u[grid_.fx(1, j)] : 0.0;
+    u[grid_.fx(nx, j)] = cfg_.boundary[kRight] == BoundaryKind::Open ? u[grid_.fx(nx - 1, j)] : 0.0;
+  }
+  for (int i = 0; i < nx; ++i) {
+    v[grid_.fy(i, 0)] = cfg_.boundary[kBottom] == BoundaryKind::Open ? v[grid_.fy(i, 1)] : 0.0;
+    v[grid_.fy(i, ny)] = cfg_.boundary[kTop] == BoundaryKind::Open ? v[grid_.fy(i, ny - 1)] : 0.0;
+  }
+  for (std::size_t k = 0; k < u.size(); ++k)
+    if (ap_.Ax[k] == 0.0) u[k] = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (ap_.Ay[k] == 0.0) v[k] = 0.0;
+}
+
+void Flume::project(double dt) {
+  const Grid& g = grid_;
+  const int nx = g.nx, ny = g.ny;
+  std::fill(A_.d.begin(), A_.d.end(), 0.0);
+  std::fill(A_.e.begin(), A_.e.end(), 0.0);
+  std::fill(A_.n.begin(), A_.n.end(), 0.0);
+  std::fill(b_.begin(), b_.end(), 0.0);
+  bool fixed_level = false;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const int k = g.fx(i, j);
+      const double A = ap_.Ax[k];
+      if (A == 0.0) continue;
+      const double flux = A * g.dy[j] * f_.u[k];
+      const double kf = A * g.dy[j] / (f_.rho_u[k] * g.dxu[i]);
+      if (i > 0) b_[g.c(i - 1, j)] -= flux;  // outflow of the left cell
+      if (i < nx) b_[g.c(i, j)] += flux;
+      if (i > 0 && i < nx) {
+        A_.e[g.c(i - 1, j)] = kf;
+        A_.d[g.c(i - 1, j)] += kf;
+        A_.d[g.c(i, j)] += kf;
+      } else if (cfg_.boundary[i == 0 ? kLeft : kRight] == BoundaryKind::Open) {
+        A_.d[g.c(i == 0 ? 0 : nx - 1, j)] += kf;
+        fixed_level = true;
+      }
+    }
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int k = g.fy(i, j);
+      const double A = ap_.Ay[k];
+      if (A == 0.0) continue;
+      const double flux = A * g.dx[i] * f_.v[k];
+      const double kf = A * g.dx[i] / (f_.rho_v[k] * g.dyv[j]);
+      if (j > 0) b_[g.c(i, j - 1)] -= flux;
+      if (j < ny) b_[g.c(i, j)] += flux;
+      if (j > 0 && j < ny) {
+        A_.n[g.c(i, j - 1)] = kf;
+        A_.d[g.c(i, j - 1)] += kf;
+        A_.d[g.c(i, j)] += kf;
+      } else if (cfg_.boundary[j == 0 ? kBottom : kTop] == BoundaryKind::Open) {
+        A_.d[g.c(i, j == 0 ? 0 : ny - 1)] += kf;
+        fixed_level = true;
+      }
+    }
+  // b = -div(u*)/dt: the cell's net inflow over dt
+  for (auto& x : b_) x /= dt;
+  A_.singular = !fixed_level;
+  try {
+    const SolveStats st = poisson_.solve(A_, b_, f_.p, cfg_.numerics.poisson_tol, cfg_.numerics.poisson_max_iter);
+    log_.poisson_iterations = st.iterations;
+    log_.poisson_residual = st.residual;
+    log_.poisson_seconds = st.seconds;
+  } catch (const std::runtime_error& e) {
+    throw cosim::RunError("t = " + std::to_string(t_) + " s: " + e.what());
+  }
+}
+
+void Flume::correct(double dt) {
+  const Grid& g = grid_;
+  const int nx = g.nx, ny = g.ny;
+  const auto& p = f_.p;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const int k = g.fx(i, j);
+      if (ap_.Ax[k] == 0.0) continue;
+      double pl, pr;
+      if (i > 0 && i < nx) {
+        pl = p[g.c(i - 1, j)];
+        pr = p[g.c(i, j)];
+      } else if (cfg_.boundary[i == 0 ? kLeft : kRight] == BoundaryKind::Open) {
+        pl = i == 0 ? 0.0 : p[g.c(nx - 1, j)];
+        pr = i == 0 ? p[g.c(0, j)] : 0.0;
+      } else {
+        continue;
+      }
+      f_.u[k] -= dt * (pr - pl) / (f_.rho_u[k] * g.dxu[i]);
+    }
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int k = g.fy(i, j);
+      if (ap_.Ay[k] == 0.0) continue;
+      double pb, pt;
+      if (j > 0 && j < ny) {
+        pb = p[g.c(i, j - 1)];
+        pt = p[g.c(i, j)];
+      } else if (cfg_.boundary[j == 0 ? kBottom : kTop] == BoundaryKind::Open) {
+        pb = j == 0 ? 0.0 : p[g.c(i, ny - 1)];
+        pt = j == 0 ? p[g.c(i, 0)] : 0.0;
+      } else {
+        continue;
+      }
+      f_.v[k] -= dt * (pt - pb) / (f_.rho_v[k] * g.dyv[j]);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Set-up and diagnostics.
+
+void Flume::init_water() {
+  const Grid& g = grid_;
+  const InitialWater& w = cfg_.water_init;
+  constexpr int kSamples = 64;  // sub-cell samples of a curved initial surface
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const int c = g.c(i, j);
+      const double A = g.dx[i] * g.dy[j];
+      double water = 0;  // water area in the whole rectangle
+      if (w.has_level) {
+        const int ns = w.amplitude == 0 ? 1 : kSamples;
+        for (int s = 0; s < ns; ++s) {
+          const double x = g.xf[i] + (s + 0.5) * g.dx[i] / ns;
+          const double eta = w.level + w.amplitude * std::cos(2 * M_PI * (x - w.x_crest) / w.wavelength);
+          water += std::clamp(eta - g.yf[j], 0.0, g.dy[j]) * g.dx[i] / ns;
+        }
+      }
+      for (const auto& b : w.boxes) {
+        const double ox = std::max(0.0, std::min(b[1], g.xf[i + 1]) - std::max(b[0], g.xf[i]));
+        const double oy = std::max(0.0, std::min(b[3], g.yf[j + 1]) - std::max(b[2], g.yf[j]));
+        water += ox * oy;
+      }
+      water = std::min(water, A);
+      const double Vc = ap_.Vc[c];
+      // the solid of a cut cell lies below the water (a bed), so the open part holds water - solid
+      f_.F[c] = Vc > 0 ? std::clamp((water - (1 - Vc) * A) / (Vc * A), 0.0, 1.0) : 0.0;
+      if (f_.F[c] < cfg_.numerics.vof_clip) f_.F[c] = 0;
+      if (f_.F[c] > 1 - cfg_.numerics.vof_clip) f_.F[c] = 1;
+    }
+}
+
+// Hydrostatic pressure in the discrete form the projection balances: p = 0 on the top face,
+// p_{j-1} = p_j + rho_f |g| dy between centres. The first solve then starts converged for water
+// at rest.
+void Flume::init_pressure() {
+  const Grid& g = grid_;
+  const double gy = -cfg_.gravity[1];
+  for (int i = 0; i < g.nx; ++i) {
+    double p = 0;
+    for (int j = g.ny - 1; j >= 0; --j) {
+      p += f_.rho_v[g.fy(i, j + 1)] * gy * g.dyv[j + 1];
+      f_.p[g.c(i, j)] = ap_.Vc[g.c(i, j)] > 0 ? p : 0.0;
+    }
+  }
+}
+
+double Flume::water_volume() const {
+  double s = 0;
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const int c = grid_.c(i, j);
+      s += f_.F[c] * ap_.Vc[c] * grid_.dx[i] * grid_.dy[j];
+    }
+  return s;
+}
+
+double Flume::courant(double dt) const {
+  const Grid& g = grid_;
+  // The open fraction of a tiny cut cell is floored so that it does not stop the run (clipping,
+  // which is logged, catches what it lets through).
+  auto vol = [&](int i, int j, double h) { return std::max(ap_.Vc[g.c(i, j)], 0.2) * h; };
+  double co = 0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i <= g.nx; ++i) {
+      const int k = g.fx(i, j);
+      const double a = std::abs(f_.u[k]) * ap_.Ax[k];
+      if (a == 0) continue;
+      double h = kInf;
+      if (i > 0) h = std::min(h, vol(i - 1, j, g.dx[i - 1]));
+      if (i < g.nx) h = std::min(h, vol(i, j, g.dx[i]));
+      co = std::max(co, a / h);
+    }
+  for (int j = 0; j <= g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const int k = g.fy(i, j);
+      const double a = std::abs(f_.v[k]) * ap_.Ay[k];
+      if (a == 0) continue;
+      double h = kInf;
+      if (j > 0) h = std::min(h, vol(i, j - 1, g.dy[j - 1]));
+      if (j < g.ny) h = std::min(h, vol(i, j, g.dy[j]));
+      co = std::max(co, a / h);
+    }
+  return co * dt;
+}
+
+void Flume::cell_velocity(std::vector<double>& uc, std::vector<double>& vc) const {
+  uc.resize(grid_.cells());
+  vc.resize(grid_.cells());
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) {
+      const int c = grid_.c(i, j);
+      uc[c] = 0.5 * (f_.u[grid_.fx(i, j)] + f_.u[grid_.fx(i + 1, j)]);
+      vc[c] = 0.5 * (f_.v[grid_.fy(i, j)] + f_.v[grid_.fy(i, j + 1)]);
+    }
+}
+
+}  // namespace flume

@@ -1,0 +1,99 @@
+// The flume: one-fluid water + air Navier-Stokes on a staggered non-uniform grid with a PLIC VOF
+// interface, advanced by a projection method. One step is the phases, in order:
+//
+//   limit dt        the smallest stable dt of every term (CFL, viscosity, gravity, ...), growth capped
+//   advect VOF      F^n -> F^{n+1} with u^n (vof.cpp: Weymouth & Yue 2010, geometric PLIC fluxes)
+//   update props    rho, mu at cells and faces from F^{n+1}
+//   predict         u* = u^n + dt sum of momentum terms (advection, viscosity, gravity, ...)
+//   project         solve  div((1/rho_f) grad p) = div(u*)/dt  (poisson.cpp)
+//   correct         u^{n+1} = u* - dt (1/rho_f) grad p: discretely divergence-free
+//
+// Output is the caller's phase after step() (run.cpp). Gravity enters as a face acceleration in
+// the same discrete form as the pressure gradient, so water at rest stays at rest to round-off.
+#pragma once
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config.hpp"
+#include "favor.hpp"
+#include "fields.hpp"
+#include "grid.hpp"
+#include "poisson.hpp"
+#include "terms.hpp"
+#include "vof.hpp"
+
+namespace flume {
+
+/// What one step did: the /diagnostics row.
+struct StepLog {
+  long step = 0;
+  double t = 0, dt = 0;
+  double volume = 0;          // water volume per unit width (m^2): sum F Vc dx dy
+  double max_courant = 0;     // max |u| dt / dx over faces, per direction, apertures included
+  int poisson_iterations = 0;
+  double poisson_residual = 0;
+  double poisson_seconds = 0;
+  double wall_seconds = 0;    // the whole step
+  double vof_clipped = 0;     // water volume added (+) or removed (-) by clipping F to [0, 1] (m^2)
+  int limit = 0;              // index into limit_names(): the term that set dt
+};
+
+class Flume {
+ public:
+  explicit Flume(const Config& config);
+  ~Flume();
+
+  /// One time step (the phases above).
+  void step();
+  /// dt is cut so that a step ends exactly at t (an output time, the end of a window).
+  void stop_at(double t) { next_stop_ = t; }
+
+  double time() const { return t_; }
+  const StepLog& last() const { return log_; }
+  const Grid& grid() const { return grid_; }
+  const Fields& fields() const { return f_; }
+  Fields& fields() { return f_; }
+  const Apertures& apertures() const { return ap_; }
+  const Config& config() const { return cfg_; }
+  BoundaryKind boundary(Side s) const { return cfg_.boundary[s]; }
+  /// Names of the dt limits, in the order of StepLog::limit.
+  const std::vector<std::string>& limit_names() const { return limit_names_; }
+
+  double water_volume() const;
+  /// Velocity at a cell centre (average of the two faces), for output.
+  void cell_velocity(std::vector<double>& uc, std::vector<double>& vc) const;
+  /// Stable dt of every term now; index as limit_names(). Used by limit_dt and for a fixed dt.
+  std::vector<double> stability_limits() const;
+  /// Largest face Courant number |u| dt A / (Vc dx) for this dt (both directions).
+  double courant(double dt) const;
+
+ private:
+  double limit_dt();
+  void advect_vof(double dt);
+  void update_properties();
+  void predict(double dt);
+  void project(double dt);
+  void correct(double dt);
+
+  void init_water();
+  void init_pressure();
+  void apply_velocity_boundaries(std::vector<double>& u, std::vector<double>& v) const;
+
+  Config cfg_;
+  Grid grid_;
+  Apertures ap_;
+  Fields f_;
+  std::vector<std::unique_ptr<MomentumTerm>> terms_;
+  std::vector<std::string> limit_names_;
+  std::unique_ptr<Vof> vof_;
+  PoissonSolver poisson_;
+  Stencil A_;
+  std::vector<double> au_, av_, b_;
+  double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
+  bool first_ = true;
+  StepLog log_;
+};
+
+}  // namespace flume

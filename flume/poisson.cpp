@@ -1,0 +1,299 @@
+#include "poisson.hpp"
+
+#include "parallel.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace flume {
+
+void Stencil::resize(int nx_, int ny_) {
+  nx = nx_;
+  ny = ny_;
+  d.assign(std::size_t(nx) * ny, 0.0);
+  e.assign(std::size_t(nx) * ny, 0.0);
+  n.assign(std::size_t(nx) * ny, 0.0);
+}
+
+void Stencil::apply(const double* x, double* y) const {
+  for_rows(ny, long(nx) * ny, [&](int j) {
+    const int row = j * nx;
+    for (int i = 0; i < nx; ++i) {
+      const int c = row + i;
+      double s = d[c] * x[c];
+      if (i + 1 < nx) s -= e[c] * x[c + 1];
+      if (i > 0) s -= e[c - 1] * x[c - 1];
+      if (j + 1 < ny) s -= n[c] * x[c + nx];
+      if (j > 0) s -= n[c - nx] * x[c - nx];
+      y[c] = s;
+    }
+  });
+}
+
+namespace {
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  const long m = long(a.size());
+  const long chunk = 4096;
+  const int nchunks = int((m + chunk - 1) / chunk);
+  return sum_rows(nchunks, m, [&](int q) {
+    double s = 0;
+    const long k1 = std::min(m, (q + 1) * chunk);
+    for (long k = q * chunk; k < k1; ++k) s += a[k] * b[k];
+    return s;
+  });
+}
+
+// Mean over the active cells; subtracted where the operator is singular.
+void remove_mean(const Stencil& A, double* x) {
+  double s = 0;
+  long m = 0;
+  const int N = A.nx * A.ny;
+  for (int c = 0; c < N; ++c)
+    if (A.d[c] > 0) {
+      s += x[c];
+      ++m;
+    }
+  if (m == 0) return;
+  const double mean = s / double(m);
+  for (int c = 0; c < N; ++c)
+    if (A.d[c] > 0) x[c] -= mean;
+}
+
+// One red-black Gauss-Seidel half sweep over the cells of one colour ((i + j) % 2 == colour).
+void gs_colour(const Stencil& A, const double* r, double* z, int colour) {
+  const int nx = A.nx, ny = A.ny;
+  for_rows(ny, long(nx) * ny, [&](int j) {
+    const int row = j * nx;
+    for (int i = (j + colour) & 1; i < nx; i += 2) {
+      const int c = row + i;
+      const double dc = A.d[c];
+      if (dc <= 0) continue;
+      double s = r[c];
+      if (i + 1 < nx) s += A.e[c] * z[c + 1];
+      if (i > 0) s += A.e[c - 1] * z[c - 1];
+      if (j + 1 < ny) s += A.n[c] * z[c + nx];
+      if (j > 0) s += A.n[c - nx] * z[c - nx];
+      z[c] = s / dc;
+    }
+  });
+}
+}  // namespace
+
+struct PoissonSolver::Multigrid {
+  struct Level {
+    Stencil A;
+    std::vector<double> r, z, res;
+  };
+  std::vector<Level> levels;  // levels[0].A is a copy of the fine operator's shape only
+  static constexpr int kPre = 2, kCoarseSweeps = 10;
+
+  // Coarse operators from the fine one: 2x2 aggregates, half the Galerkin product (piecewise-
+  // constant prolongation overestimates the coarse operator by a factor of two in 2-D).
+  void build(const Stencil& fine) {
+    if (levels.empty() || levels[0].A.nx != fine.nx || levels[0].A.ny != fine.ny) {
+      levels.clear();
+      int nx = fine.nx, ny = fine.ny;
+      for (;;) {
+        Level L;
+        L.A.resize(nx, ny);
+        L.r.assign(std::size_t(nx) * ny, 0.0);
+        L.z = L.r;
+        L.res = L.r;
+        levels.push_back(std::move(L));
+        if (nx * ny <= 32 || (nx <= 2 && ny <= 2)) break;
+        nx = (nx + 1) / 2;
+        ny = (ny + 1) / 2;
+      }
+    }
+    for (std::size_t l = 1; l < levels.size(); ++l) {
+      const Stencil& f = l == 1 ? fine : levels[l - 1].A;
+      Stencil& c = levels[l].A;
+      std::fill(c.d.begin(), c.d.end(), 0.0);
+      std::fill(c.e.begin(), c.e.end(), 0.0);
+      std::fill(c.n.begin(), c.n.end(), 0.0);
+      c.singular = fine.singular;
+      for (int j = 0; j < f.ny; ++j)
+        for (int i = 0; i < f.nx; ++i) {
+          const int fc = i + f.nx * j;
+          const int I = i / 2, J = j / 2, cc = I + c.nx * J;
+          c.d[cc] += f.d[fc];
+          if (i + 1 < f.nx) {
+            if ((i + 1) / 2 == I)
+              c.d[cc] -= 2 * f.e[fc];  // inside the aggregate
+            else
+              c.e[cc] += f.e[fc];
+          }
+          if (j + 1 < f.ny) {
+            if ((j + 1) / 2 == J)
+              c.d[cc] -= 2 * f.n[fc];
+            else
+              c.n[cc] += f.n[fc];
+          }
+        }
+      for (std::size_t k = 0; k < c.d.size(); ++k) {
+        c.d[k] = c.d[k] > 1e-300 ? 0.5 * c.d[k] : 0.0;
+        c.e[k] *= 0.5;
+        c.n[k] *= 0.5;
+      }
+    }
+  }
+
+  void vcycle(const Stencil& fine, std::size_t l, const double* r, double* z) {
+    const Stencil& A = l == 0 ? fine : levels[l].A;
+    const int N = A.nx * A.ny;
+    std::fill(z, z + N, 0.0);
+    if (l + 1 == levels.size()) {
+      for (int s = 0; s < kCoarseSweeps; ++s) {
+        gs_colour(A, r, z, 0);
+        gs_colour(A, r, z, 1);
+      }
+      for (int s = 0; s < kCoarseSweeps; ++s) {
+        gs_colour(A, r, z, 1);
+        gs_colour(A, r, z, 0);
+      }
+      if (A.singular) remove_mean(A, z);
+      return;
+    }
+    for (int s = 0; s < kPre; ++s) {
+      gs_colour(A, r, z, 0);
+      gs_colour(A, r, z, 1);
+    }
+    Level& L = levels[l];
+    A.apply(z, L.res.data());
+    Level& C = levels[l + 1];
+    std::fill(C.r.begin(), C.r.end(), 0.0);
+    for (int j = 0; j < A.ny; ++j)
+      for (int i = 0; i < A.nx; ++i) {
+        const int c = i + A.nx * j;
+        C.r[(i / 2) + C.A.nx * (j / 2)] += r[c] - L.res[c];
+      }
+    vcycle(fine, l + 1, C.r.data(), C.z.data());
+    for (int j = 0; j < A.ny; ++j)
+      for (int i = 0; i < A.nx; ++i) {
+        const int c = i + A.nx * j;
+        if (A.d[c] > 0) z[c] += C.z[(i / 2) + C.A.nx * (j / 2)];
+      }
+    for (int s = 0; s < kPre; ++s) {
+      gs_colour(A, r, z, 1);
+      gs_colour(A, r, z, 0);
+    }
+  }
+};
+
+PoissonSolver::PoissonSolver(std::string kind) : kind_(std::move(kind)) {
+  if (kind_ != "mg-cg" && kind_ != "jacobi-cg" && kind_ != "eigen-ic-cg")
+    throw std::invalid_argument("unknown Poisson solver '" + kind_ + "' (mg-cg, jacobi-cg, eigen-ic-cg)");
+  if (kind_ == "mg-cg") mg_ = std::make_unique<Multigrid>();
+}
+
+PoissonSolver::~PoissonSolver() = default;
+
+void PoissonSolver::precondition(const Stencil& A, const double* r, double* z) {
+  const int N = A.nx * A.ny;
+  if (mg_) {
+    mg_->vcycle(A, 0, r, z);
+  } else {
+    for (int c = 0; c < N; ++c) z[c] = A.d[c] > 0 ? r[c] / A.d[c] : 0.0;
+  }
+  if (A.singular) remove_mean(A, z);
+}
+
+SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::vector<double>& p, double tol,
+                                int max_iter) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int N = A.nx * A.ny;
+  for (int c = 0; c < N; ++c)
+    if (A.d[c] <= 0) {
+      b[c] = 0;
+      p[c] = 0;
+    }
+  if (A.singular) remove_mean(A, b.data());
+  SolveStats st;
+  const double bnorm = std::sqrt(dot(b, b));
+  auto finish = [&] {
+    st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return st;
+  };
+
+  if (kind_ == "eigen-ic-cg") {
+    using SpMat = Eigen::SparseMatrix<double>;
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(std::size_t(N) * 5);
+    for (int j = 0; j < A.ny; ++j)
+      for (int i = 0; i < A.nx; ++i) {
+        const int c = i + A.nx * j;
+        trip.emplace_back(c, c, A.d[c] > 0 ? A.d[c] : 1.0);
+        if (i + 1 < A.nx && A.e[c] != 0) {
+          trip.emplace_back(c, c + 1, -A.e[c]);
+          trip.emplace_back(c + 1, c, -A.e[c]);
+        }
+        if (j + 1 < A.ny && A.n[c] != 0) {
+          trip.emplace_back(c, c + A.nx, -A.n[c]);
+          trip.emplace_back(c + A.nx, c, -A.n[c]);
+        }
+      }
+    SpMat M(N, N);
+    M.setFromTriplets(trip.begin(), trip.end());
+    Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    cg.setTolerance(tol);
+    cg.setMaxIterations(max_iter);
+    cg.compute(M);
+    Eigen::Map<Eigen::VectorXd> bv(b.data(), N), pv(p.data(), N);
+    Eigen::VectorXd x = cg.solveWithGuess(bv, pv);
+    pv = x;
+    st.iterations = int(cg.iterations());
+    st.residual = bnorm > 0 ? (bv - M * pv).norm() / bnorm : 0.0;
+    if (cg.info() != Eigen::Success && st.residual > tol)
+      throw std::runtime_error("pressure solve (eigen-ic-cg) did not converge in " + std::to_string(max_iter) +
+                               " iterations: residual " + std::to_string(st.residual));
+    return finish();
+  }
+
+  r_.resize(N);
+  z_.resize(N);
+  q_.resize(N);
+  s_.resize(N);
+  A.apply(p.data(), q_.data());
+  for (int c = 0; c < N; ++c) r_[c] = b[c] - q_[c];
+  if (A.singular) remove_mean(A, r_.data());
+  double rr = dot(r_, r_);
+  if (bnorm == 0.0 || std::sqrt(rr) <= tol * bnorm) {
+    st.residual = bnorm > 0 ? std::sqrt(rr) / bnorm : 0.0;
+    return finish();
+  }
+  if (mg_) mg_->build(A);
+  precondition(A, r_.data(), z_.data());
+  s_ = z_;
+  double rz = dot(r_, z_);
+  for (int it = 1; it <= max_iter; ++it) {
+    A.apply(s_.data(), q_.data());
+    const double alpha = rz / dot(s_, q_);
+    rr = sum_rows(A.ny, N, [&](int j) {
+      double s = 0;
+      for (int c = j * A.nx, c1 = c + A.nx; c < c1; ++c) {
+        p[c] += alpha * s_[c];
+        r_[c] -= alpha * q_[c];
+        s += r_[c] * r_[c];
+      }
+      return s;
+    });
+    st.iterations = it;
+    st.residual = std::sqrt(rr) / bnorm;
+    if (st.residual <= tol) return finish();
+    precondition(A, r_.data(), z_.data());
+    const double rz_new = dot(r_, z_);
+    const double beta = rz_new / rz;
+    rz = rz_new;
+    for_rows(A.ny, N, [&](int j) {
+      for (int c = j * A.nx, c1 = c + A.nx; c < c1; ++c) s_[c] = z_[c] + beta * s_[c];
+    });
+  }
+  throw std::runtime_error("pressure solve (" + kind_ + ") did not converge in " + std::to_string(max_iter) +
+                           " iterations: relative residual " + std::to_string(st.residual));
+}
+
+}  // namespace flume

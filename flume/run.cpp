@@ -1,0 +1,305 @@
+// `flume run CASE`: map the case onto flume::Config, run the time loop, write flume.h5
+// (DESIGN.md section 4) with its XDMF sidecar flume.xmf.
+#include "run.hpp"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "cosim/case.hpp"
+#include "cosim/errors.hpp"
+#include "cosim/h5.hpp"
+#include "cosim/xdmf.hpp"
+#include "flume.hpp"
+#include "parallel.hpp"
+#include "probes.hpp"
+
+namespace flume {
+
+namespace {
+
+constexpr const char* kProgram = "flume";
+
+std::vector<Block> blocks(const cosim::Case& c, const std::string& key) {
+  std::vector<Block> out;
+  for (const auto& r : c.table(key)) out.push_back({r[0], r[1], r[2]});
+  if (out.empty()) c.fail(key, "needs at least one block [x0, x1, dx]");
+  return out;
+}
+
+BoundaryKind boundary_kind(const std::string& s) {
+  if (s == "free-slip") return BoundaryKind::FreeSlip;
+  if (s == "open") return BoundaryKind::Open;
+  return BoundaryKind::NoSlip;
+}
+
+}  // namespace
+
+Config config_from_case(const cosim::Case& c) {
+  Config cfg;
+  cfg.grid.x = blocks(c, "flume.grid.x");
+  cfg.grid.y = blocks(c, "flume.grid.y");
+  cfg.grid.refine = int(c.integer("flume.grid.refine"));
+  for (const char* key : {"flume.grid.x", "flume.grid.y"}) {
+    try {
+      axis_faces(std::string(key) == "flume.grid.x" ? cfg.grid.x : cfg.grid.y, cfg.grid.refine);
+    } catch (const std::invalid_argument& e) {
+      c.fail(key, e.what());
+    }
+  }
+  Numerics& n = cfg.numerics;
+  n.cfl = c.real("flume.time.cfl");
+  n.dt_initial = c.real("flume.time.dt_initial");
+  n.dt_max = c.real("flume.time.dt_max");
+  n.dt_growth = c.real("flume.time.dt_growth");
+  n.dt_fixed = c.real("flume.time.dt");
+  n.poisson_solver = c.text("flume.solver.poisson");
+  n.poisson_tol = c.real("flume.solver.tolerance");
+  n.poisson_max_iter = int(c.integer("flume.solver.max_iterations"));
+  n.threads = int(c.integer("flume.solver.threads"));
+  cfg.water = {c.real("flume.water.density"), c.real("flume.water.viscosity")};
+  cfg.air = {c.real("flume.air.density"), c.real("flume.air.viscosity")};
+  if (cfg.air.rho >= cfg.water.rho) c.fail("flume.air.density", "must be below flume.water.density");
+  cfg.gravity = {0.0, -c.real("flume.gravity")};
+  cfg.boundary = {boundary_kind(c.text("flume.boundary.left")), boundary_kind(c.text("flume.boundary.right")),
+                  boundary_kind(c.text("flume.boundary.bottom")), boundary_kind(c.text("flume.boundary.top"))};
+  if (c.has("flume.initial")) {
+    cfg.water_init.has_level = true;
+    cfg.water_init.level = c.real("flume.initial.level");
+    cfg.water_init.amplitude = c.real("flume.initial.amplitude");
+    cfg.water_init.wavelength = c.real("flume.initial.wavelength");
+    cfg.water_init.x_crest = c.real("flume.initial.x_crest");
+  }
+  for (std::size_t k = 0; k < c.count("flume.initial_box"); ++k) {
+    const cosim::Case b = c.item("flume.initial_box", k);
+    const std::array<double, 4> box{b.real("x0"), b.real("x1"), b.real("y0"), b.real("y1")};
+    if (!(box[1] > box[0]) || !(box[3] > box[2])) b.fail("x1", "a box needs x1 > x0 and y1 > y0");
+    cfg.water_init.boxes.push_back(box);
+  }
+  if (c.has("flume.bed")) {
+    const auto& t = c.table("flume.bed");
+    if (t.size() < 2) c.fail("flume.bed", "needs at least two points [x, y]");
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (k > 0 && !(t[k][0] > t[k - 1][0])) c.fail("flume.bed", "x must ascend");
+      cfg.bed_x.push_back(t[k][0]);
+      cfg.bed_y.push_back(t[k][1]);
+    }
+  }
+  for (std::size_t k = 0; k < c.count("flume.obstacle"); ++k) {
+    const cosim::Case o = c.item("flume.obstacle", k);
+    Polygon p;
+    for (const auto& r : o.table("polygon")) p.push_back({r[0], r[1]});
+    if (p.size() < 3) o.fail("polygon", "needs at least three vertices");
+    cfg.obstacles.push_back(p);
+  }
+  return cfg;
+}
+
+namespace {
+
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+/// flume.h5: /grid, /fields snapshots, /probes, /diagnostics every step.
+class Output {
+ public:
+  Output(const std::string& path, const cosim::Case& c, const Flume& fl, std::vector<double> probe_x,
+         double still_level)
+      : path_(path),
+        file_(path, c.text_after_overrides(), c.real("output.flush_interval")),
+        probe_x_(std::move(probe_x)),
+        still_(still_level) {
+    const Grid& g = fl.grid();
+    file_.write("/grid/xf", g.xf, {}, "m");
+    file_.write("/grid/yf", g.yf, {}, "m");
+    const std::vector<std::uint64_t> shape{std::uint64_t(g.ny), std::uint64_t(g.nx)};
+    fields_ = &file_.series("/fields", {{"F", shape, cosim::h5::ColumnType::Real, "-"},
+                                        {"u", shape, cosim::h5::ColumnType::Real, "m/s"},
+                                        {"v", shape, cosim::h5::ColumnType::Real, "m/s"},
+                                        {"p", shape, cosim::h5::ColumnType::Real, "Pa"}});
+    if (!probe_x_.empty()) {
+      file_.write("/probes/x", probe_x_, {}, "m");
+      probes_ = &file_.series("/probes", {{"eta", {std::uint64_t(probe_x_.size())}, cosim::h5::ColumnType::Real, "m"}});
+      eta_.resize(probe_x_.size());
+    }
+    using cosim::h5::ColumnType;
+    diag_ = &file_.series("/diagnostics", {{"dt", {}, ColumnType::Real, "s"},
+                                           {"volume", {}, ColumnType::Real, "m^2"},
+                                           {"max_courant", {}, ColumnType::Real, "-"},
+                                           {"poisson_iterations", {}, ColumnType::Int, ""},
+                                           {"poisson_residual", {}, ColumnType::Real, "-"},
+                                           {"poisson_seconds", {}, ColumnType::Real, "s"},
+                                           {"wall_seconds", {}, ColumnType::Real, "s"},
+                                           {"vof_clipped", {}, ColumnType::Real, "m^2"},
+                                           {"limit", {}, ColumnType::Int, ""}});
+    std::string names;
+    for (std::size_t k = 0; k < fl.limit_names().size(); ++k)
+      names += fmt::format("{}{}: {}", k ? ", " : "", k, fl.limit_names()[k]);
+    file_.ensure_group("/diagnostics");
+    file_.attribute("/diagnostics", "limit_names", names);
+    file_.attribute("/diagnostics", "poisson_solver", fl.config().numerics.poisson_solver);
+  }
+
+  void snapshot(const Flume& fl) {
+    fl.cell_velocity(uc_, vc_);
+    const Fields& f = fl.fields();
+    fields_->append(fl.time(), {f.F, uc_, vc_, f.p});
+    times_.push_back(fl.time());
+    file_.flush();
+    const std::filesystem::path p(path_);
+    cosim::xdmf::write_rect_fields(p.parent_path() / (p.stem().string() + ".xmf"), p.filename().string(),
+                                   std::size_t(fl.grid().nx), std::size_t(fl.grid().ny), times_,
+                                   {"F", "u", "v", "p"});
+  }
+
+  void probes(const Flume& fl) {
+    if (!probes_) return;
+    for (std::size_t k = 0; k < probe_x_.size(); ++k) eta_[k] = surface_elevation(fl, probe_x_[k], still_);
+    probes_->append(fl.time(), {eta_});
+  }
+
+  void diagnostics(const Flume& fl) {
+    const StepLog& s = fl.last();
+    const double row[9] = {s.dt,
+                           s.volume,
+                           s.max_courant,
+                           double(s.poisson_iterations),
+                           s.poisson_residual,
+                           s.poisson_seconds,
+                           s.wall_seconds,
+                           s.vof_clipped,
+                           double(s.limit)};
+    diag_->append(s.t, {std::span(row, 1), std::span(row + 1, 1), std::span(row + 2, 1), std::span(row + 3, 1),
+                        std::span(row + 4, 1), std::span(row + 5, 1), std::span(row + 6, 1), std::span(row + 7, 1),
+                        std::span(row + 8, 1)});
+    file_.maybe_flush();
+  }
+
+  void summary(const std::string& name, double value) { file_.attribute("/diagnostics", name, value); }
+  void flush() { file_.flush(); }
+
+ private:
+  std::string path_;
+  cosim::h5::File file_;
+  cosim::h5::Series* fields_ = nullptr;
+  cosim::h5::Series* probes_ = nullptr;
+  cosim::h5::Series* diag_ = nullptr;
+  std::vector<double> probe_x_, eta_, uc_, vc_, times_;
+  double still_;
+};
+
+}  // namespace
+
+int run_case(const cosim::RunOptions& o) {
+  const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
+  if (!c.has("flume")) c.fail("flume", "the case has no [flume] section: nothing for the flume to run");
+  const Config cfg = config_from_case(c);
+#ifdef _OPENMP
+  if (cfg.numerics.threads > 0) omp_set_num_threads(cfg.numerics.threads);
+#endif
+  auto log = [&](const std::string& m) { cosim::log_line(kProgram, o.quiet, m); };
+
+  std::unique_ptr<Flume> made;
+  try {
+    made = std::make_unique<Flume>(cfg);
+  } catch (const cosim::InputError& e) {
+    c.fail("flume.time.dt", e.what());
+  }
+  Flume& fl = *made;
+  const Grid& g = fl.grid();
+  const double t_end = c.real("run.end_time");
+  long open_cells = 0, cut_cells = 0;
+  for (double v : fl.apertures().Vc) {
+    open_cells += v > 0;
+    cut_cells += v > 0 && v < 1;
+  }
+  log(fmt::format("grid {} x {} = {} cells ({} partial, {} solid), dx {:.4g}..{:.4g} m, dy {:.4g}..{:.4g} m", g.nx,
+                  g.ny, g.cells(), cut_cells, g.cells() - open_cells, *std::min_element(g.dx.begin(), g.dx.end()),
+                  *std::max_element(g.dx.begin(), g.dx.end()), *std::min_element(g.dy.begin(), g.dy.end()),
+                  *std::max_element(g.dy.begin(), g.dy.end())));
+  const auto lim = fl.stability_limits();
+  std::string lims;
+  for (std::size_t k = 0; k < lim.size(); ++k) lims += fmt::format("{} {:.3g} s; ", fl.limit_names()[k], lim[k]);
+  log(fmt::format("water volume {:.6g} m^2 per m; dt limits at rest: {}threads {}; pressure solver {}",
+                  fl.water_volume(), lims, thread_count(), cfg.numerics.poisson_solver));
+
+  std::vector<double> probe_x;
+  for (std::size_t k = 0; k < c.count("flume.probe"); ++k) probe_x.push_back(c.item("flume.probe", k).real("x"));
+  const double still = c.has("flume.still_level") ? c.real("flume.still_level")
+                       : cfg.water_init.has_level ? cfg.water_init.level
+                                                  : 0.0;
+  const std::filesystem::path out = o.out;
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  Output output(o.out, c, fl, probe_x, still);
+
+  const double dt_fields = c.real("flume.output.fields_interval");
+  const double dt_probes = c.real("flume.output.probe_interval");
+  double next_fields = 0, next_probes = 0;
+  const double eps = 1e-9 * std::max(1.0, t_end);
+  auto due = [&](double next) { return fl.time() >= next - eps; };
+
+  const double V0 = fl.water_volume();
+  const double cpu0 = cpu_seconds();
+  cosim::Progress progress(kProgram, t_end, o.quiet);
+  double poisson_s = 0;
+  long steps = 0, max_iter = 0;
+  std::vector<long> limit_count(fl.limit_names().size(), 0);
+  // ---- the time loop: step (limit dt, advect VOF, update properties, predict, project, correct), output
+  output.snapshot(fl);
+  next_fields = dt_fields;
+  output.probes(fl);
+  next_probes = dt_probes;
+  while (fl.time() < t_end - eps) {
+    double stop = std::min(t_end, next_fields);
+    if (dt_probes > 0) stop = std::min(stop, next_probes);
+    fl.stop_at(stop);
+    fl.step();
+    const StepLog& s = fl.last();
+    ++steps;
+    poisson_s += s.poisson_seconds;
+    max_iter = std::max<long>(max_iter, s.poisson_iterations);
+    ++limit_count[std::size_t(s.limit)];
+    if (!std::isfinite(s.volume) || !std::isfinite(s.dt))
+      throw cosim::RunError(fmt::format("t = {:.6g} s, step {}: the solution is not finite", s.t, s.step));
+    output.diagnostics(fl);
+    if (dt_probes == 0 || due(next_probes)) {
+      output.probes(fl);
+      while (dt_probes > 0 && due(next_probes)) next_probes += dt_probes;
+    }
+    if (due(next_fields) || fl.time() >= t_end - eps) {
+      output.snapshot(fl);
+      while (due(next_fields)) next_fields += dt_fields;
+    }
+    progress.update(fl.time(), fmt::format("dt {:.3g} s  Co {:.2f}  CG {}", s.dt, s.max_courant, s.poisson_iterations));
+  }
+  // ----
+  const double wall = progress.wall_seconds(), cpu = cpu_seconds() - cpu0;
+  progress.finish(fl.time());
+  const double updates = double(steps) * g.cells();
+  output.summary("steps", double(steps));
+  output.summary("cells", double(g.cells()));
+  output.summary("wall_seconds", wall);
+  output.summary("cpu_seconds", cpu);
+  output.summary("poisson_seconds_total", poisson_s);
+  output.summary("threads", double(thread_count()));
+  output.flush();
+  std::string lim_text;
+  for (std::size_t k = 0; k < limit_count.size(); ++k)
+    if (limit_count[k]) lim_text += fmt::format(" {} {},", fl.limit_names()[k], limit_count[k]);
+  log(fmt::format("{} steps, wall {:.3f} s, CPU {:.3f} s, {:.3f} us per cell-update (CPU), pressure solve {:.0f} % "
+                  "of wall (max {} CG iterations), volume change {:.2e} (relative); dt set by:{}",
+                  steps, wall, cpu, updates > 0 ? 1e6 * cpu / updates : 0.0, wall > 0 ? 100 * poisson_s / wall : 0.0,
+                  max_iter, (fl.water_volume() - V0) / V0, lim_text));
+  return cosim::kExitOk;
+}
+
+}  // namespace flume

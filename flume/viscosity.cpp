@@ -1,0 +1,115 @@
+// Viscous stress, explicit, with a variable viscosity (water, air, and an eddy viscosity later).
+//
+//   a = (1/rho_f) div tau,   tau = mu (grad u + grad u^T),   mu = F mu_w + (1 - F) mu_a (+ rho nu_t)
+//
+// Normal stresses at cell centres, shear stress at cell corners with the mean viscosity of the
+// cells around the corner. Walls: no-slip puts u = 0 on the wall (one-sided difference over half a
+// cell), free-slip and open sides carry no shear. Stability of the explicit step (FTCS):
+// dt <= 1 / (2 nu (1/dx^2 + 1/dy^2)) with nu = mu / rho the largest over the cells. Units: m/s^2.
+#include <algorithm>
+#include <cmath>
+
+#include "flume.hpp"
+
+namespace flume {
+
+namespace {
+class Viscosity final : public MomentumTerm {
+ public:
+  const char* name() const override { return "viscosity"; }
+
+  double max_dt(const Flume& fl) const override {
+    const Grid& g = fl.grid();
+    const Fields& f = fl.fields();
+    double lim = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const int c = g.c(i, j);
+        const double nu = f.mu[c] / f.rho[c];
+        const double s = 1 / (g.dx[i] * g.dx[i]) + 1 / (g.dy[j] * g.dy[j]);
+        lim = std::min(lim, 0.5 / (nu * s));
+      }
+    return lim;
+  }
+
+  void add(const Flume& fl, std::vector<double>& au, std::vector<double>& av) override {
+    const Grid& g = fl.grid();
+    const Fields& f = fl.fields();
+    const Apertures& ap = fl.apertures();
+    const int nx = g.nx, ny = g.ny;
+    const auto& u = f.u;
+    const auto& v = f.v;
+    txx_.resize(g.cells());
+    tyy_.resize(g.cells());
+    txy_.assign(std::size_t(nx + 1) * (ny + 1), 0.0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int c = g.c(i, j);
+        txx_[c] = 2 * f.mu[c] * (u[g.fx(i + 1, j)] - u[g.fx(i, j)]) / g.dx[i];
+        tyy_[c] = 2 * f.mu[c] * (v[g.fy(i, j + 1)] - v[g.fy(i, j)]) / g.dy[j];
+      }
+    const bool noslip_l = fl.boundary(kLeft) == BoundaryKind::NoSlip;
+    const bool noslip_r = fl.boundary(kRight) == BoundaryKind::NoSlip;
+    const bool noslip_b = fl.boundary(kBottom) == BoundaryKind::NoSlip;
+    const bool noslip_t = fl.boundary(kTop) == BoundaryKind::NoSlip;
+    // corners (i, j) at (xf[i], yf[j])
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        const bool left = i == 0, right = i == nx, bottom = j == 0, top = j == ny;
+        if ((left || right) && (bottom || top)) continue;  // the tank's corners: both velocities 0
+        double mu = 0;
+        int m = 0;
+        for (int jj = j - 1; jj <= j; ++jj)
+          for (int ii = i - 1; ii <= i; ++ii)
+            if (ii >= 0 && ii < nx && jj >= 0 && jj < ny) {
+              mu += f.mu[g.c(ii, jj)];
+              ++m;
+            }
+        mu /= m;
+        double dudy, dvdx;
+        if (bottom || top) {
+          const bool noslip = bottom ? noslip_b : noslip_t;
+          if (!noslip) continue;
+          const int jc = bottom ? 0 : ny - 1;
+          dudy = (bottom ? 1.0 : -1.0) * u[g.fx(i, jc)] / g.dyv[j];
+          dvdx = 0.0;
+        } else {
+          dudy = (u[g.fx(i, j)] - u[g.fx(i, j - 1)]) / g.dyv[j];
+          if (left || right) {
+            const bool noslip = left ? noslip_l : noslip_r;
+            if (!noslip) continue;
+            const int ic = left ? 0 : nx - 1;
+            dvdx = (left ? 1.0 : -1.0) * v[g.fy(ic, j)] / g.dxu[i];
+            dudy = 0.0;
+          } else {
+            dvdx = (v[g.fy(i, j)] - v[g.fy(i - 1, j)]) / g.dxu[i];
+          }
+        }
+        txy_[i + (nx + 1) * j] = mu * (dudy + dvdx);
+      }
+    for (int j = 0; j < ny; ++j)
+      for (int i = 1; i < nx; ++i) {
+        const int k = g.fx(i, j);
+        if (ap.Ax[k] == 0.0) continue;
+        const double dtxx = (txx_[g.c(i, j)] - txx_[g.c(i - 1, j)]) / g.dxu[i];
+        const double dtxy = (txy_[i + (nx + 1) * (j + 1)] - txy_[i + (nx + 1) * j]) / g.dy[j];
+        au[k] += (dtxx + dtxy) / f.rho_u[k];
+      }
+    for (int j = 1; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int k = g.fy(i, j);
+        if (ap.Ay[k] == 0.0) continue;
+        const double dtyy = (tyy_[g.c(i, j)] - tyy_[g.c(i, j - 1)]) / g.dyv[j];
+        const double dtxy = (txy_[(i + 1) + (nx + 1) * j] - txy_[i + (nx + 1) * j]) / g.dx[i];
+        av[k] += (dtyy + dtxy) / f.rho_v[k];
+      }
+  }
+
+ private:
+  std::vector<double> txx_, tyy_, txy_;
+};
+}  // namespace
+
+std::unique_ptr<MomentumTerm> make_viscosity() { return std::make_unique<Viscosity>(); }
+
+}  // namespace flume

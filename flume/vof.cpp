@@ -1,0 +1,125 @@
+#include "vof.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "parallel.hpp"
+#include "plic.hpp"
+
+namespace flume {
+
+Vof::Vof(const Grid& g, const Apertures& ap, std::array<BoundaryKind, 4> bc, double clip)
+    : g_(g), ap_(ap), bc_(bc), clip_(clip) {
+  n1_.assign(g.cells(), 0.0);
+  n2_.assign(g.cells(), 0.0);
+  alpha_.assign(g.cells(), 0.0);
+  c_.assign(g.cells(), 0);
+}
+
+void Vof::reconstruct(const std::vector<double>& F) {
+  const int nx = g_.nx, ny = g_.ny;
+  for_rows(ny, long(nx) * ny, [&](int j) {
+    for (int i = 0; i < nx; ++i) {
+      const int c = g_.c(i, j);
+      const double Fc = F[c];
+      if (Fc <= 0.0 || Fc >= 1.0) continue;
+      // Youngs: average of the gradients at the four corners; out-of-grid neighbours mirror the cell.
+      auto at = [&](int ii, int jj) {
+        ii = std::clamp(ii, 0, nx - 1);
+        jj = std::clamp(jj, 0, ny - 1);
+        return F[g_.c(ii, jj)];
+      };
+      double gx = 0, gy = 0;
+      for (int si = -1; si <= 0; ++si)
+        for (int sj = -1; sj <= 0; ++sj) {
+          // corner between cells (i+si, j+sj) .. (i+si+1, j+sj+1)
+          const int i0 = i + si, j0 = j + sj;
+          const double f00 = at(i0, j0), f10 = at(i0 + 1, j0), f01 = at(i0, j0 + 1), f11 = at(i0 + 1, j0 + 1);
+          const double hx = (i0 >= 0 && i0 + 1 < nx) ? g_.xc[i0 + 1] - g_.xc[i0] : g_.dx[i];
+          const double hy = (j0 >= 0 && j0 + 1 < ny) ? g_.yc[j0 + 1] - g_.yc[j0] : g_.dy[j];
+          gx += (f10 + f11 - f00 - f01) / (2 * hx);
+          gy += (f01 + f11 - f00 - f10) / (2 * hy);
+        }
+      double m1 = -gx, m2 = -gy;
+      if (m1 == 0.0 && m2 == 0.0) m2 = 1.0;  // isolated: a horizontal line
+      n1_[c] = m1;
+      n2_[c] = m2;
+      alpha_[c] = plic::intercept(m1, m2, Fc, g_.dx[i], g_.dy[j]);
+    }
+  });
+}
+
+double Vof::advect(std::vector<double>& F, const std::vector<double>& u, const std::vector<double>& v, double dt,
+                   bool x_first) {
+  const int N = g_.cells();
+  for (int c = 0; c < N; ++c) c_[c] = F[c] > 0.5;
+  double clipped = 0;
+  if (x_first) {
+    clipped += sweep(F, u, dt, 0);
+    clipped += sweep(F, v, dt, 1);
+  } else {
+    clipped += sweep(F, v, dt, 1);
+    clipped += sweep(F, u, dt, 0);
+  }
+  return clipped;
+}
+
+double Vof::sweep(std::vector<double>& F, const std::vector<double>& un, double dt, int axis) {
+  reconstruct(F);
+  const int nx = g_.nx, ny = g_.ny;
+  const bool X = axis == 0;
+  const std::vector<double>& A = X ? ap_.Ax : ap_.Ay;
+  const int nf = X ? g_.nfx() : g_.nfy();
+  phi_.assign(nf, 0.0);
+  // Water area through every face of this direction, from the donor cell's PLIC region.
+  for_rows(X ? ny : ny + 1, long(nx) * ny, [&](int j) {
+    for (int i = 0; i < (X ? nx + 1 : nx); ++i) {
+      const int f = X ? g_.fx(i, j) : g_.fy(i, j);
+      const double w = un[f] * dt;
+      if (w == 0.0 || A[f] == 0.0) continue;
+      const int k = X ? i : j;         // face index along the sweep axis
+      const int kmax = X ? nx : ny;    // cells along it
+      int kd = w > 0 ? k - 1 : k;      // donor cell along the axis
+      bool outside = false;
+      if (kd < 0) { kd = 0; outside = true; }
+      if (kd >= kmax) { kd = kmax - 1; outside = true; }
+      const int id = X ? kd : i, jd = X ? j : kd;
+      const int cd = g_.c(id, jd);
+      const double Fd = F[cd];
+      const double hx = g_.dx[id], hy = g_.dy[jd];
+      const double h_along = X ? hx : hy, h_across = X ? hy : hx;
+      const double s = std::min(std::abs(w), h_along);
+      double area;
+      if (Fd <= 0.0) area = 0.0;
+      else if (Fd >= 1.0 || outside) area = std::clamp(Fd, 0.0, 1.0) * s * h_across;  // inflow: the boundary cell's F
+      else {
+        // the donor's strip next to the face: [h - s, h] for w > 0, [0, s] for w < 0, along the axis
+        const double a0 = w > 0 ? h_along - s : 0.0, a1 = w > 0 ? h_along : s;
+        area = X ? plic::area_in(n1_[cd], n2_[cd], alpha_[cd], a0, a1, 0.0, hy)
+                 : plic::area_in(n1_[cd], n2_[cd], alpha_[cd], 0.0, hx, a0, a1);
+      }
+      phi_[f] = (w > 0 ? 1.0 : -1.0) * A[f] * area;
+    }
+  });
+  return sum_rows(ny, long(nx) * ny, [&](int j) {
+    double clipped = 0;
+    for (int i = 0; i < nx; ++i) {
+      const int c = g_.c(i, j);
+      const double Vc = ap_.Vc[c];
+      if (Vc <= 0.0) continue;
+      const int fl = X ? g_.fx(i, j) : g_.fy(i, j), fr = X ? g_.fx(i + 1, j) : g_.fy(i, j + 1);
+      const double len = X ? g_.dy[j] : g_.dx[i];
+      const double vol = Vc * g_.dx[i] * g_.dy[j];
+      const double dil = c_[c] ? dt * (A[fr] * un[fr] - A[fl] * un[fl]) * len : 0.0;
+      double Fn = F[c] + (phi_[fl] - phi_[fr] + dil) / vol;
+      double Fc = Fn;
+      if (Fc < clip_) Fc = 0.0;
+      else if (Fc > 1.0 - clip_) Fc = 1.0;
+      clipped += (Fc - Fn) * vol;
+      F[c] = Fc;
+    }
+    return clipped;
+  });
+}
+
+}  // namespace flume

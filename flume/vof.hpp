@@ -1,0 +1,51 @@
+// Volume-of-fluid advection, conservative and sharp.
+//
+//   dF/dt + div(u F) = F div u   (= 0 for incompressible flow)
+//
+// Direction-split geometric PLIC advection in the conservative form of Weymouth & Yue (2010),
+// "Conservative Volume-of-Fluid method for free-surface simulations on Cartesian-grids",
+// J. Comput. Phys. 229:2853-2865. Each sweep (x then y, or y then x, alternating every step) is
+//
+//   F^{k+1} = F^k - (Phi_out - Phi_in) / (Vc dx dy) + c dt (A u|_out - A u|_in) len / (Vc dx dy)
+//
+// with Phi the water area (m^2 per unit width) carried through a face: Ax times the part of the
+// donor cell's PLIC region that the face velocity sweeps in dt (plic.hpp). The dilation term uses
+// the indicator c = [F^n > 0.5], fixed over both sweeps: the two dilation terms sum to c dt div u,
+// zero for a discretely divergence-free u, so the water volume is kept to round-off, and
+// 0 <= F <= 1 holds for a sweep Courant number <= 1/2. Normals: Youngs (1982), the average of the
+// four corner gradients of F, which is exact for a line on any rectangle grid up to its O(h) error.
+// Units: F dimensionless, Phi m^2, u m/s, dt s.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "config.hpp"
+#include "favor.hpp"
+#include "grid.hpp"
+
+namespace flume {
+
+class Vof {
+ public:
+  Vof(const Grid& g, const Apertures& ap, std::array<BoundaryKind, 4> bc, double clip);
+  /// Advance F by dt with face velocities u, v (divergence-free). `x_first` picks the split order.
+  /// Returns the water volume (m^2) added by clipping F into [0, 1] (should be ~0).
+  double advect(std::vector<double>& F, const std::vector<double>& u, const std::vector<double>& v, double dt,
+                bool x_first);
+  /// Normal (pointing into the air, not normalised) and line constant of cell c's interface, for output and tests.
+  void reconstruct(const std::vector<double>& F);
+  const std::vector<double>& n1() const { return n1_; }
+  const std::vector<double>& n2() const { return n2_; }
+  const std::vector<double>& alpha() const { return alpha_; }
+
+ private:
+  double sweep(std::vector<double>& F, const std::vector<double>& un, double dt, int axis);
+  const Grid& g_;
+  const Apertures& ap_;
+  std::array<BoundaryKind, 4> bc_;
+  double clip_;
+  std::vector<double> n1_, n2_, alpha_, phi_, Fold_;
+  std::vector<unsigned char> c_;
+};
+
+}  // namespace flume
