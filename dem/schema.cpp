@@ -1,10 +1,144 @@
-// Keys of the [dem] section of a case file.
+// Keys of the [dem] section of a case file. run.cpp maps them onto the solver's plain structs.
 #include "cosim/case.hpp"
 
 namespace cosim {
 
+namespace {
+
+void declare_pair_keys(Schema& s) {
+  s.table_array("dem.pair",
+                "Contact law of a pair of materials, composed of sub-models. A key left out takes Table 1 of "
+                "Amamori et al.: rubble-rubble for two rubble materials, rubble-caisson for any other pair "
+                "(rubble-wall, the seabed, and caisson-wall included). Pairs not listed take those values whole.");
+  s.text("dem.pair[].a", std::nullopt, "First material of the pair (a dem.material name).");
+  s.text("dem.pair[].b", std::nullopt, "Second material of the pair.");
+  s.real("dem.pair[].k_n", std::nullopt, "N/m", Range::positive(), "Normal spring, per contact (eq. 13).").optional();
+  s.real("dem.pair[].k_s", std::nullopt, "N/m", Range::non_negative(), "Tangential spring, per contact (eq. 15).")
+      .optional();
+  s.real("dem.pair[].c_n", std::nullopt, "N s/m", Range::non_negative(), "Normal dashpot, per contact (eq. 14).")
+      .optional();
+  s.real("dem.pair[].c_s", std::nullopt, "N s/m", Range::non_negative(),
+         "Tangential dashpot, per contact (eq. 16).")
+      .optional();
+  s.real("dem.pair[].friction", std::nullopt, "-", Range::non_negative(), "Coulomb coefficient mu of the slider (eq. 20).")
+      .optional();
+  s.real("dem.pair[].stiffen", 1.0, "-", Range::positive(),
+         "Multiply both springs by this and both dashpots by its square root (damping ratio kept): 100 is the "
+         "stiff variant of Table 1.");
+  s.option("dem.pair[].normal", "linear", {"linear", "hertz"},
+           "Normal spring: linear (eq. 13); hertz is a slot for a non-linear law, not built yet.");
+  s.option("dem.pair[].damping", "dashpot", {"dashpot"}, "Normal and tangential damping: linear dashpots (eqs. 14, 16).");
+  s.option("dem.pair[].tangential", "spring_slider", {"spring_slider", "none"},
+           "Tangential: incremental spring with the Coulomb slider (eqs. 12, 15-18, 20), or none (frictionless).");
+  s.option("dem.pair[].rolling", "none", {"none"}, "Rolling resistance: a slot (the paper has none).");
+  s.option("dem.pair[].divider", "paper", {"paper", "clamp"},
+           "paper: eq. (19), the contact opens when the normal spring force would be tensile (the dashpot may "
+           "pull just before); clamp: also clamp the total normal force at zero (LAMMPS limit_damping).");
+}
+
+void declare_body_keys(Schema& s) {
+  s.table_array("dem.body",
+                "A rigid body made of member discs (the caisson, a clump), with the real body's mass, centre of "
+                "gravity and moment of inertia; integrated as one body (equivalent to eqs. 33-38).");
+  s.text("dem.body[].name", "body", "Name in logs.");
+  s.option("dem.body[].role", "clump", {"caisson", "clump"},
+           "caisson: its motion and external force are written to /caisson in dem.h5 (at most one).");
+  s.text("dem.body[].material", "caisson", "Material of the member discs.");
+  s.option("dem.body[].shape", "rectangle", {"rectangle", "discs"},
+           "rectangle: members along the outline of x0, y0, width, height (bottom row overlapped so the base is "
+           "smooth); discs: the members listed in `members`.");
+  s.real("dem.body[].x0", 0.0, "m", Range::any(), "Rectangle: x of the lower-left corner.");
+  s.real("dem.body[].y0", 0.0, "m", Range::any(), "Rectangle: y of the lower-left corner.");
+  s.real("dem.body[].width", 0.4, "m", Range::positive(), "Rectangle: width B.");
+  s.real("dem.body[].height", 0.4, "m", Range::positive(), "Rectangle: height H.");
+  s.real("dem.body[].diameter", 0.02, "m", Range::positive(), "Rectangle: diameter of the member discs.");
+  s.table("dem.body[].members", 3, "m", Range::any(), "discs: member discs [x, y, diameter] in world coordinates.")
+      .optional();
+  s.real("dem.body[].mass", std::nullopt, "kg", Range::positive(), "Mass of the real body, per dem.thickness.");
+  s.reals("dem.body[].cog", std::nullopt, "m", Range::any(),
+          "Centre of gravity [x, y]; default the rectangle's centre (or the members' centroid). The experiment's "
+          "ballast lowered it.")
+      .optional();
+  s.real("dem.body[].inertia", std::nullopt, "kg m^2", Range::positive(),
+         "Moment of inertia about the centre of gravity, per thickness; default m (B^2 + H^2)/12 for a rectangle, "
+         "the members' sum (discs of the material's density) for discs.")
+      .optional();
+  s.reals("dem.body[].velocity", std::vector<double>{0, 0, 0}, "m/s, rad/s", Range::any(),
+          "Initial velocity [vx, vy, omega].");
+  s.boolean("dem.body[].lock_rotation", false, "Keep the body from turning.");
+  s.reals("dem.body[].force", std::vector<double>{0, 0, 0}, "N, N, N m", Range::any(),
+          "Constant external force [Fx, Fy, M] per thickness, M about the centre of gravity, counter-clockwise +.");
+  s.table("dem.body[].force_history", 4, "s, N, N, N m", Range::any(),
+          "External force history [[t, Fx, Fy, M], ...], linear in between, zero outside; added to `force`.")
+      .optional();
+  s.text("dem.body[].force_file", "",
+         "CSV with the header t,Fx,Fy,M (s, N, N, N m; '#' comments): a force history like force_history.");
+}
+
+}  // namespace
+
 void declare_dem_keys(Schema& s) {
-  s.section("dem", "The dem solver.");
+  s.section("dem", "The discrete-element model: discs, walls and rigid bodies (Amamori et al., eqs. 1-20, 33-38).");
+  s.real("dem.dt", 2e-5, "s", Range::positive(), "Time step of the central differences (eqs. 3-8).");
+  s.real("dem.thickness", 1.0, "m", Range::positive(),
+         "Out-of-plane thickness: masses, weights and fluid forces are per this; k and c are per contact. 1 m is "
+         "the value Table 1's dashpots were made for.");
+  s.reals("dem.gravity", std::vector<double>{0.0, -9.81}, "m/s^2", Range::any(), "Gravity [gx, gy].");
+  s.option("dem.dt_policy", "refuse", {"refuse", "limit"},
+           "When dem.dt exceeds dem.dt_safety x the critical step: refuse the case, or limit dt to that value.");
+  s.real("dem.dt_safety", 0.2, "-", Range{0.0, 1.0, true, false},
+         "Fraction of the single-contact critical step (REFERENCES 6.3) that dem.dt may reach; below 1 because "
+         "an assembly's highest frequency exceeds one contact's (O'Sullivan & Bray 2004).");
+  s.real("dem.overlap_warning", 0.05, "-", Range::positive(),
+         "Warn when the largest overlap exceeds this fraction of the smaller diameter of a pair.");
+  s.real("dem.skin", 0.0, "m", Range::non_negative(),
+         "Neighbour-list skin; 0: a tenth of the largest diameter. The list is rebuilt when a disc has moved "
+         "more than half of it.");
+  s.integer("dem.threads", 1, "-", Range{1, 256, false, false}, "OpenMP threads (1: serial).");
+
+  s.section("dem.mound", "How the rubble mound is modelled.", false);
+  s.option("dem.mound.model", "particles", {"particles", "rigid"},
+           "particles: discs; rigid: a rigid foundation (a later issue).");
+
+  s.section("dem.water", "Still water: stones below it get their submerged weight. Leave out for none.");
+  s.real("dem.water.level", std::nullopt, "m", Range::any(),
+         "Still-water level y; a free disc whose centre is below it gets the buoyancy rho_w g V.");
+  s.real("dem.water.density", 1000.0, "kg/m^3", Range::positive(), "Water density rho_w.");
+
+  s.section("dem.output", "What dem.h5 holds and how often.", false);
+  s.real("dem.output.series_interval", 1e-3, "s", Range::non_negative(),
+         "Interval of /caisson and /diagnostics rows (0: every step).");
+  s.real("dem.output.snapshot_interval", 0.05, "s", Range::non_negative(),
+         "Interval of /particles snapshots (0: every step).");
+
+  s.table_array("dem.material", "Materials. Without any, the materials rubble, caisson and wall are defined.");
+  s.text("dem.material[].name", std::nullopt, "Name used by discs, bodies, walls and pairs.");
+  s.option("dem.material[].kind", "rubble", {"rubble", "caisson", "wall"},
+           "Which Table 1 column a pair with this material defaults to.");
+  s.real("dem.material[].density", 2650.0, "kg/m^3", Range::positive(), "Density of its discs.");
+
+  declare_pair_keys(s);
+
+  s.section("dem.particles", "Discs from a file.");
+  s.text("dem.particles.file", std::nullopt,
+         "CSV with the header id,x,y,d (m; '#' comments), relative to the case file.");
+  s.text("dem.particles.material", "rubble", "Material of the discs of the file.");
+
+  s.table_array("dem.disc", "A single disc.");
+  s.real("dem.disc[].x", std::nullopt, "m", Range::any(), "Centre x.");
+  s.real("dem.disc[].y", std::nullopt, "m", Range::any(), "Centre y.");
+  s.real("dem.disc[].diameter", std::nullopt, "m", Range::positive(), "Diameter.");
+  s.text("dem.disc[].material", "rubble", "Material.");
+  s.reals("dem.disc[].velocity", std::vector<double>{0, 0, 0}, "m/s, rad/s", Range::any(),
+          "Initial velocity [vx, vy, omega].");
+  s.boolean("dem.disc[].fixed", false, "A fixed ground element: never moves.");
+  s.boolean("dem.disc[].lock_rotation", false, "Translates only.");
+
+  s.table_array("dem.wall", "A fixed wall: a polyline of segments (the seabed, tank walls, a slope).");
+  s.reals("dem.wall[].points", std::nullopt, "m", Range::any(), "Vertices [x0, y0, x1, y1, ...], at least two.");
+  s.text("dem.wall[].material", "wall", "Material.");
+
+  declare_body_keys(s);
 }
 
 }  // namespace cosim

@@ -1,0 +1,231 @@
+#include "case_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "cosim/errors.hpp"
+#include "scenes.hpp"
+
+namespace dem {
+
+namespace {
+
+std::uint8_t disc_flags(bool fixed, bool lock) {
+  return static_cast<std::uint8_t>((fixed ? kFixed : 0) | (lock ? kLockRotation : 0));
+}
+
+int material_of(const cosim::Case& c, const Scene& s, const std::string& key) {
+  const int m = s.material_index(c.text(key));
+  if (m < 0) {
+    std::string names;
+    for (const Material& mat : s.materials) names += (names.empty() ? "" : ", ") + mat.name;
+    c.fail(key, "unknown material (defined: " + names + ")");
+  }
+  return m;
+}
+
+void read_materials(const cosim::Case& c, Scene& s, std::vector<std::string>& kinds) {
+  const std::size_t n = c.count("dem.material");
+  if (n == 0) {
+    s.add_material("rubble", 2650), kinds.push_back("rubble");
+    s.add_material("caisson", 2100), kinds.push_back("caisson");
+    s.add_material("wall", 2650), kinds.push_back("wall");
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const cosim::Case m = c.item("dem.material", k);
+    if (s.material_index(m.text("name")) >= 0) m.fail("name", "material defined twice");
+    s.add_material(m.text("name"), m.real("density"));
+    kinds.push_back(m.text("kind"));
+  }
+}
+
+void read_pairs(const cosim::Case& c, Scene& s, const std::vector<std::string>& kinds) {
+  const int nm = static_cast<int>(s.materials.size());
+  s.laws.resize(nm);
+  for (int a = 0; a < nm; ++a)
+    for (int b = a; b < nm; ++b)
+      s.laws.set(a, b, kinds[a] == "rubble" && kinds[b] == "rubble" ? table1_rubble_rubble() : table1_rubble_caisson());
+  for (std::size_t k = 0; k < c.count("dem.pair"); ++k) {
+    const cosim::Case p = c.item("dem.pair", k);
+    const int a = material_of(p, s, "a"), b = material_of(p, s, "b");
+    PairLaw law = s.laws(a, b);
+    if (p.has("k_n")) law.k_n = p.real("k_n");
+    if (p.has("k_s")) law.k_s = p.real("k_s");
+    if (p.has("c_n")) law.c_n = p.real("c_n");
+    if (p.has("c_s")) law.c_s = p.real("c_s");
+    if (p.has("friction")) law.friction = p.real("friction");
+    law = stiffened(law, p.real("stiffen"));
+    if (p.text("normal") == "hertz") p.fail("normal", "the Hertz normal law is a slot, not built yet (use linear)");
+    law.tangential = p.text("tangential") == "none" ? TangentialModel::None : TangentialModel::LinearSlider;
+    law.divider = p.text("divider") == "clamp" ? Divider::Clamp : Divider::Paper;
+    s.laws.set(a, b, law);
+  }
+}
+
+void read_discs(const cosim::Case& c, Scene& s) {
+  if (c.has("dem.particles")) {
+    const std::string file = c.resolve_path(c.text("dem.particles.file"));
+    if (file.size() > 3 && file.substr(file.size() - 3) == ".h5")
+      c.fail("dem.particles.file", "starting from a dem.h5 comes with mound packing (not built yet); give a CSV");
+    const int mat = material_of(c, s, "dem.particles.material");
+    std::vector<DiscRow> rows;
+    try {
+      rows = read_disc_csv(file);
+    } catch (const std::runtime_error& e) {
+      c.fail("dem.particles.file", e.what());
+    }
+    for (const DiscRow& r : rows) s.add_disc(r.x, r.y, r.d, mat);
+  }
+  for (std::size_t k = 0; k < c.count("dem.disc"); ++k) {
+    const cosim::Case d = c.item("dem.disc", k);
+    const std::size_t i = s.add_disc(d.real("x"), d.real("y"), d.real("diameter"), material_of(d, s, "material"),
+                                     disc_flags(d.flag("fixed"), d.flag("lock_rotation")));
+    const auto& v = d.reals("velocity");
+    if (v.size() != 3) d.fail("velocity", "give [vx, vy, omega]");
+    if (!d.flag("fixed")) {
+      s.particles.vx[i] = v[0], s.particles.vy[i] = v[1];
+      if (!d.flag("lock_rotation")) s.particles.omega[i] = v[2];
+    }
+  }
+}
+
+void read_walls(const cosim::Case& c, Scene& s) {
+  for (std::size_t k = 0; k < c.count("dem.wall"); ++k) {
+    const cosim::Case w = c.item("dem.wall", k);
+    const auto& p = w.reals("points");
+    if (p.size() < 4 || p.size() % 2) w.fail("points", "give [x0, y0, x1, y1, ...]: at least two vertices");
+    const int mat = material_of(w, s, "material");
+    for (std::size_t v = 0; v + 3 < p.size(); v += 2) s.add_wall(p[v], p[v + 1], p[v + 2], p[v + 3], mat);
+  }
+}
+
+/// A force history CSV: header t,Fx,Fy,M; '#' comments.
+void read_force_file(const cosim::Case& b, const std::string& path, ForceHistory& f) {
+  std::ifstream in(path);
+  if (!in) b.fail("force_file", "cannot open " + path);
+  std::string line;
+  bool header = false;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      if (line.rfind("t,Fx,Fy,M", 0) != 0) b.fail("force_file", path + ":" + std::to_string(no) + ": expected the header t,Fx,Fy,M");
+      continue;
+    }
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ss(line);
+    double t, fx, fy, m;
+    if (!(ss >> t >> fx >> fy >> m)) b.fail("force_file", path + ":" + std::to_string(no) + ": expected t,Fx,Fy,M");
+    f.t.push_back(t), f.hx.push_back(fx), f.hy.push_back(fy), f.hm.push_back(m);
+  }
+}
+
+void set_history(const cosim::Case& b, const std::vector<std::vector<double>>& rows, ForceHistory& f) {
+  for (const auto& r : rows) f.t.push_back(r[0]), f.hx.push_back(r[1]), f.hy.push_back(r[2]), f.hm.push_back(r[3]);
+  for (std::size_t k = 1; k < f.t.size(); ++k)
+    if (!(f.t[k] > f.t[k - 1])) b.fail("force_history", "times must increase");
+}
+
+int read_body(const cosim::Case& b, Scene& s) {
+  const int mat = material_of(b, s, "material");
+  const double mass = b.real("mass");
+  int id;
+  if (b.text("shape") == "rectangle") {
+    const double x0 = b.real("x0"), y0 = b.real("y0"), B = b.real("width"), H = b.real("height");
+    const double d = b.real("diameter");
+    if (d > std::min(B, H)) b.fail("diameter", "member discs larger than the rectangle");
+    double cx = x0 + 0.5 * B, cy = y0 + 0.5 * H;
+    if (b.has("cog")) {
+      if (b.reals("cog").size() != 2) b.fail("cog", "give [x, y]");
+      cx = b.reals("cog")[0], cy = b.reals("cog")[1];
+    }
+    const double inertia = b.has("inertia") ? b.real("inertia") : mass * (B * B + H * H) / 12.0;
+    id = add_rectangle_body(s, b.text("name"), x0, y0, B, H, d, mat, mass, cx, cy, inertia);
+  } else {
+    if (!b.has("members")) b.fail("members", "shape = \"discs\" needs members = [[x, y, d], ...]");
+    std::vector<double> mx, my, md;
+    double area = 0, ax = 0, ay = 0;
+    for (const auto& r : b.table("members")) {
+      if (r[2] <= 0) b.fail("members", "member diameters must be > 0");
+      mx.push_back(r[0]), my.push_back(r[1]), md.push_back(r[2]);
+      const double a = r[2] * r[2];
+      area += a, ax += a * r[0], ay += a * r[1];
+    }
+    double cx = ax / area, cy = ay / area;
+    if (b.has("cog")) {
+      if (b.reals("cog").size() != 2) b.fail("cog", "give [x, y]");
+      cx = b.reals("cog")[0], cy = b.reals("cog")[1];
+    }
+    double inertia = 0;
+    const double rho = s.materials[static_cast<std::size_t>(mat)].density * s.settings.thickness;
+    for (std::size_t k = 0; k < mx.size(); ++k) {
+      const double r = 0.5 * md[k], m = rho * std::numbers::pi * r * r;
+      inertia += 0.5 * m * r * r + m * ((mx[k] - cx) * (mx[k] - cx) + (my[k] - cy) * (my[k] - cy));
+    }
+    if (b.has("inertia")) inertia = b.real("inertia");
+    id = s.add_body(b.text("name"), mx, my, md, mat, mass, cx, cy, inertia);
+  }
+  Bodies& B = s.bodies;
+  const auto& v = b.reals("velocity");
+  if (v.size() != 3) b.fail("velocity", "give [vx, vy, omega]");
+  B.vx[id] = v[0], B.vy[id] = v[1], B.omega[id] = b.flag("lock_rotation") ? 0.0 : v[2];
+  B.lock_rotation[id] = b.flag("lock_rotation");
+  const auto& f = b.reals("force");
+  if (f.size() != 3) b.fail("force", "give [Fx, Fy, M]");
+  ForceHistory& h = B.forcing[id];
+  h.fx = f[0], h.fy = f[1], h.moment = f[2];
+  if (b.has("force_history")) set_history(b, b.table("force_history"), h);
+  if (!b.text("force_file").empty()) {
+    if (b.has("force_history")) b.fail("force_file", "give force_history or force_file, not both");
+    read_force_file(b, b.resolve_path(b.text("force_file")), h);
+  }
+  // place the members at their initial velocity (rigid motion)
+  for (int m = B.first_member[id]; m < B.first_member[id] + B.member_count[id]; ++m) {
+    s.particles.vx[m] = B.vx[id] - B.omega[id] * B.member_dy[m];
+    s.particles.vy[m] = B.vy[id] + B.omega[id] * B.member_dx[m];
+    s.particles.omega[m] = B.omega[id];
+  }
+  return id;
+}
+
+}  // namespace
+
+CaseScene scene_from_case(const cosim::Case& c) {
+  CaseScene out;
+  Scene& s = out.scene;
+  Settings& st = s.settings;
+  st.dt = c.real("dem.dt");
+  st.thickness = c.real("dem.thickness");
+  const auto& g = c.reals("dem.gravity");
+  if (g.size() != 2) c.fail("dem.gravity", "give [gx, gy]");
+  st.gx = g[0], st.gy = g[1];
+  if (c.has("dem.water")) st.still_water_level = c.real("dem.water.level"), st.water_density = c.real("dem.water.density");
+  st.skin = c.real("dem.skin");
+  st.threads = static_cast<int>(c.integer("dem.threads"));
+  if (c.text("dem.mound.model") == "rigid") c.fail("dem.mound.model", "the rigid-mound model is not built yet");
+  out.dt_policy = c.text("dem.dt_policy");
+  out.dt_safety = c.real("dem.dt_safety");
+  out.overlap_warning = c.real("dem.overlap_warning");
+
+  std::vector<std::string> kinds;
+  read_materials(c, s, kinds);
+  read_pairs(c, s, kinds);
+  read_discs(c, s);
+  read_walls(c, s);
+  for (std::size_t k = 0; k < c.count("dem.body"); ++k) {
+    const cosim::Case b = c.item("dem.body", k);
+    const int id = read_body(b, s);
+    if (b.text("role") == "caisson") {
+      if (out.caisson >= 0) b.fail("role", "only one body may be the caisson");
+      out.caisson = id;
+    }
+  }
+  if (s.particles.size() == 0) c.fail("dem", "no discs: give dem.particles.file, [[dem.disc]] or [[dem.body]]");
+  return out;
+}
+
+}  // namespace dem

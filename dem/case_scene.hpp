@@ -1,0 +1,19 @@
+// From a validated case file to the solver's Scene: materials, pair laws, discs, walls and
+// rigid bodies (keys declared in schema.cpp). Input errors name the key and its line.
+#pragma once
+#include "cosim/case.hpp"
+#include "model.hpp"
+
+namespace dem {
+
+struct CaseScene {
+  Scene scene;
+  int caisson = -1;  // the body with role = "caisson" (-1: none)
+  std::string dt_policy;
+  double dt_safety = 0.2;
+  double overlap_warning = 0.05;
+};
+
+CaseScene scene_from_case(const cosim::Case& c);
+
+}  // namespace dem

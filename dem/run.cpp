@@ -1,0 +1,192 @@
+// `dem run CASE`: read the case, check the time step against the critical step, run the time
+// loop and write dem.h5 (DESIGN.md section 4) with its XDMF sidecar.
+#include "run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "case_scene.hpp"
+#include "cosim/case.hpp"
+#include "cosim/errors.hpp"
+#include "cosim/h5.hpp"
+#include "cosim/xdmf.hpp"
+#include "simulation.hpp"
+#include "stability.hpp"
+
+namespace dem {
+
+namespace {
+
+constexpr const char* kProgram = "dem";
+
+/// The numbers an engineer checks before trusting a run; refuses or limits dt (dem.dt_policy).
+void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
+  Scene& s = cs.scene;
+  const StabilityReport rep = stability_report(s);
+  auto log = [&](const std::string& m) { cosim::log_line(kProgram, quiet, m); };
+  log(fmt::format("{} discs ({} fixed, {} in {} bodies), {} wall segments, {} materials, thickness {} m",
+                  s.particles.size(), std::count_if(s.particles.flags.begin(), s.particles.flags.end(),
+                                                    [](std::uint8_t f) { return f & kFixed; }),
+                  std::count_if(s.particles.body.begin(), s.particles.body.end(), [](int b) { return b >= 0; }),
+                  s.bodies.size(), s.walls.size(), s.materials.size(), s.settings.thickness));
+  for (const PairStability& p : rep.pairs) {
+    const PairLaw& L = s.laws(p.a, p.b);
+    log(fmt::format("pair {:<18} k_n {:.3g} k_s {:.3g} c_n {:.3g} c_s {:.3g} mu {:.2g} {}: m_eff {:.4g} kg, "
+                    "zeta_n {:.3f}, t_c {:.4g} s, e {:.4f}, dt_crit normal {:.3g} s, tangential {:.3g} s",
+                    p.label, L.k_n, L.k_s, L.c_n, L.c_s, L.friction, to_string(L.divider), p.m_n, p.zeta_n,
+                    p.t_contact, p.restitution, p.dt_n, p.dt_s));
+  }
+  if (rep.limiting < 0) return;
+  const double dt = s.settings.dt, allowed = cs.dt_safety * rep.dt_crit;
+  const std::string which = rep.pairs[static_cast<std::size_t>(rep.limiting)].label;
+  log(fmt::format("critical dt {:.4g} s ({}), dem.dt {:.4g} s = {:.3f} of it (allowed {:.3g} = dem.dt_safety)", rep.dt_crit,
+                  which, dt, dt / rep.dt_crit, cs.dt_safety));
+  if (dt <= allowed) return;
+  if (cs.dt_policy == "refuse")
+    c.fail("dem.dt", fmt::format("above {} x the critical step {:.4g} s of the {} contact, i.e. {:.4g} s "
+                                 "(set dem.dt_policy = \"limit\" to use that)",
+                                 cs.dt_safety, rep.dt_crit, which, allowed));
+  s.settings.dt = allowed;
+  log(fmt::format("dem.dt limited to {:.4g} s", allowed));
+}
+
+/// dem.h5 as DESIGN.md section 4: /caisson, /particles, /diagnostics.
+class Output {
+ public:
+  Output(const std::string& path, const cosim::Case& c, const Simulation& sim, int caisson)
+      : file_(path, c.text_after_overrides(), c.real("output.flush_interval")), sim_(sim), caisson_(caisson) {
+    const Particles& p = sim.particles();
+    n_ = p.size();
+    std::vector<double> shape(3 * n_);
+    std::vector<std::int64_t> body(n_), mat(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      shape[3 * i] = shape[3 * i + 1] = p.radius[i], shape[3 * i + 2] = 2.0;
+      body[i] = p.body[i], mat[i] = p.material[i];
+    }
+    file_.write("/particles/shape", shape, {n_, 3}, "m");
+    file_.write("/particles/body", body);
+    file_.write("/particles/material", mat);
+    std::string names;
+    for (const Material& m : sim.scene().materials) names += (names.empty() ? "" : ",") + m.name;
+    file_.attribute("/particles", "materials", names);
+    snapshots_ = &file_.series("/particles", {{"state", {n_, 3}, cosim::h5::ColumnType::Real, "m, m, rad"}});
+    diagnostics_ = &file_.series("/diagnostics", {{"kinetic_energy", {}, cosim::h5::ColumnType::Real, "J"},
+                                                  {"contacts", {}, cosim::h5::ColumnType::Real, "-"},
+                                                  {"max_overlap", {}, cosim::h5::ColumnType::Real, "-"}});
+    if (caisson_ >= 0) {
+      const Bodies& b = sim.bodies();
+      x0_ = b.x[caisson_], y0_ = b.y[caisson_], th0_ = b.theta[caisson_];
+      caisson_series_ = &file_.series("/caisson", {{"position", {3}, cosim::h5::ColumnType::Real, "m, m, rad"},
+                                                    {"velocity", {3}, cosim::h5::ColumnType::Real, "m/s, m/s, rad/s"},
+                                                    {"force", {3}, cosim::h5::ColumnType::Real, "N, N, N m"}});
+    }
+    state_.resize(3 * n_);
+  }
+
+  void snapshot() {
+    const Particles& p = sim_.particles();
+    for (std::size_t i = 0; i < n_; ++i) state_[3 * i] = p.x[i], state_[3 * i + 1] = p.y[i], state_[3 * i + 2] = p.theta[i];
+    snapshots_->append(sim_.time(), {state_});
+    times_.push_back(sim_.time());
+  }
+
+  void series(double max_overlap) {
+    const double ke = sim_.kinetic_energy(), contacts = static_cast<double>(sim_.contacts().contacts);
+    diagnostics_->append(sim_.time(), {std::span<const double>(&ke, 1), std::span<const double>(&contacts, 1),
+                                       std::span<const double>(&max_overlap, 1)});
+    if (caisson_ < 0) return;
+    const Bodies& b = sim_.bodies();
+    const std::size_t k = static_cast<std::size_t>(caisson_);
+    const double pos[3] = {b.x[k] - x0_, b.y[k] - y0_, b.theta[k] - th0_};
+    const double vel[3] = {b.vx[k], b.vy[k], b.omega[k]};
+    const double f[3] = {b.ext_fx[k], b.ext_fy[k], b.ext_m[k]};
+    caisson_series_->append(sim_.time(), {pos, vel, f});
+  }
+
+  void flush_if_due() { file_.maybe_flush(); }
+
+  /// Flush and write the XDMF sidecar next to the file (dem.h5 -> dem.xmf).
+  void close() {
+    file_.flush();
+    std::filesystem::path xmf(file_.path());
+    xmf.replace_extension(".xmf");
+    cosim::xdmf::write_particles(xmf.string(), std::filesystem::path(file_.path()).filename().string(), n_, times_);
+  }
+
+ private:
+  cosim::h5::File file_;
+  const Simulation& sim_;
+  int caisson_;
+  std::size_t n_ = 0;
+  double x0_ = 0, y0_ = 0, th0_ = 0;
+  cosim::h5::Series* snapshots_ = nullptr;
+  cosim::h5::Series* diagnostics_ = nullptr;
+  cosim::h5::Series* caisson_series_ = nullptr;
+  std::vector<double> state_, times_;
+};
+
+long every(double interval, double dt) { return std::max(1L, std::lround(interval / dt)); }
+
+}  // namespace
+
+int run_case(const cosim::RunOptions& o) {
+  if (!o.attach.empty()) throw cosim::RunError("dem run --attach: the coupled DEM is not built yet");
+  if (!o.replay.empty()) throw cosim::RunError("dem run --replay: replaying flume pressures is not built yet");
+  const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
+  CaseScene cs = scene_from_case(c);
+  check_time_step(c, cs, o.quiet);
+  const double end = c.real("run.end_time"), dt = cs.scene.settings.dt;
+  const long steps = std::lround(std::ceil(end / dt - 1e-9));
+  const long series_every = every(c.real("dem.output.series_interval"), dt);
+  const long snapshot_every = every(c.real("dem.output.snapshot_interval"), dt);
+  const double warn_at = cs.overlap_warning;
+
+  Simulation sim(std::move(cs.scene));
+  if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
+  Output out(o.out, c, sim, cs.caisson);
+  cosim::Progress progress(kProgram, end, o.quiet);
+  double worst = 0, worst_time = 0, worst_since_row = 0;
+  bool warned = false;
+  out.snapshot();
+  out.series(0.0);
+  try {
+    for (long k = 1; k <= steps; ++k) {
+      sim.step();
+      const double ov = sim.contacts().max_overlap_ratio;
+      worst_since_row = std::max(worst_since_row, ov);
+      if (ov > worst) worst = ov, worst_time = sim.time();
+      if (ov > warn_at && !warned) {
+        warned = true;
+        cosim::log_line(kProgram, o.quiet,
+                        fmt::format("warning: overlap {:.1f} % of the smaller diameter at t = {:.4g} s (above "
+                                    "dem.overlap_warning = {:.0f} %): the contact springs are soft for this load",
+                                    100 * ov, sim.time(), 100 * warn_at));
+      }
+      if (k % series_every == 0 || k == steps) {
+        out.series(worst_since_row);
+        worst_since_row = 0;
+      }
+      if (k % snapshot_every == 0 || k == steps) out.snapshot();
+      out.flush_if_due();
+      progress.update(sim.time());
+      cosim::check_interrupt();
+    }
+  } catch (...) {
+    out.close();  // what was computed stays readable
+    throw;
+  }
+  out.close();
+  progress.finish(sim.time(), fmt::format("{} steps, {} neighbour builds", sim.steps(), sim.neighbors().builds()));
+  cosim::log_line(kProgram, o.quiet,
+                  fmt::format("largest overlap {:.2f} % of the smaller diameter (t = {:.4g} s){}", 100 * worst,
+                              worst_time, worst > warn_at ? ": above dem.overlap_warning" : ""));
+  return cosim::kExitOk;
+}
+
+int pack_case(const cosim::RunOptions&) { throw cosim::RunError("dem pack: mound packing is not built yet"); }
+
+}  // namespace dem

@@ -1,0 +1,93 @@
+// The DEM verification cases run from the command line, as a user runs them, and check
+// themselves with their scripts (tools/dem_restitution.py, tools/dem_incline.py: analytic
+// restitution and contact duration within 1 %, slope accelerations within 0.5 %, REFERENCES
+// 6.1-6.2); dem.h5 is checked against the layout of DESIGN.md section 4; a time step above the
+// stability limit is refused with both numbers, or limited when the case says so.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+const std::string kSrc = COSIM_SOURCE_DIR, kBin = COSIM_BIN_DIR, kLayout = DEM_LAYOUT_CHECK;
+const std::string kOut = std::filesystem::temp_directory_path() / ("dem_cases_" + std::to_string(getpid()));
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result sh(const std::string& cmd) {
+  std::filesystem::create_directories(kOut);
+  const std::string log = kOut + "/last.log";
+  const int st = std::system((cmd + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
+}
+
+std::string dem_run(const std::string& c, const std::string& out, const std::string& sets = "") {
+  return kBin + "/dem run " + kSrc + "/cases/verification/" + c + " --quiet --out " + kOut + "/" + out + " " + sets;
+}
+
+void check_layout(const std::string& file) {
+  if (!std::filesystem::exists(kLayout)) GTEST_SKIP() << "layout checker not found: " << kLayout;
+  const Result r = sh("/usr/bin/python3 " + kLayout + " " + kOut + "/" + file);
+  EXPECT_EQ(r.code, 0) << r.output;
+}
+
+TEST(DemCases, RestitutionPaperDivider) {
+  Result r = sh(dem_run("restitution.toml", "rest/dem.h5"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = sh(kSrc + "/tools/dem_restitution.py --check " + kOut + "/rest/dem.h5");
+  std::printf("%s", r.output.c_str());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("divider paper"), std::string::npos);
+  check_layout("rest/dem.h5");
+  EXPECT_TRUE(std::filesystem::exists(kOut + "/rest/dem.xmf"));
+}
+
+TEST(DemCases, RestitutionClamp) {
+  Result r = sh(dem_run("restitution.toml", "rest_clamp/dem.h5",
+                        "--set 'dem.pair[0].divider=clamp' --set 'dem.pair[1].divider=clamp'"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = sh(kSrc + "/tools/dem_restitution.py --check " + kOut + "/rest_clamp/dem.h5");
+  std::printf("%s", r.output.c_str());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("divider clamp"), std::string::npos);
+}
+
+TEST(DemCases, Incline) {
+  Result r = sh(dem_run("incline.toml", "incline/dem.h5"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = sh(kSrc + "/tools/dem_incline.py --check " + kOut + "/incline/dem.h5");
+  std::printf("%s", r.output.c_str());
+  EXPECT_EQ(r.code, 0) << r.output;
+  check_layout("incline/dem.h5");
+}
+
+TEST(DemCases, TimeStepAboveTheLimitIsRefusedOrLimited) {
+  // restitution.toml: critical step 9.42e-3 s (rubble-rubble, tangential mode), dt_safety 0.2
+  Result r = sh(dem_run("restitution.toml", "refused.h5", "--set dem.dt=0.005"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("dem.dt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0.009418"), std::string::npos) << r.output;  // the critical step
+  EXPECT_NE(r.output.find("0.001884"), std::string::npos) << r.output;  // the allowed step
+  r = sh(dem_run("restitution.toml", "limited.h5", "--set dem.dt=0.005 --set dem.dt_policy=limit --set run.end_time=0.05"));
+  EXPECT_EQ(r.code, 0) << r.output;
+}
+
+TEST(DemCases, BadInputNamesTheKey) {
+  const Result r = sh(dem_run("restitution.toml", "bad.h5", "--set 'dem.disc[0].material=granite'"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("granite"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rubble"), std::string::npos) << r.output;  // the defined materials
+}
+
+}  // namespace
