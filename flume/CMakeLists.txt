@@ -12,5 +12,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(flume_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+# Case file -> flume::Config, for the executable and the tests.
+add_library(flume_case STATIC case_config.cpp)
+target_link_libraries(flume_case PUBLIC flume_core cosim_schema cosim_shared PRIVATE cosim_flags)
+
 add_executable(flume main.cpp run.cpp)
-target_link_libraries(flume PRIVATE flume_core cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
+target_link_libraries(flume PRIVATE flume_case flume_core cosim_schema cosim_shared CLI11::CLI11 cosim_flags)

@@ -1,0 +1,21 @@
+# Flume tests. unit: fast checks of the pieces; quick: short verification in the default run;
+# verification: the long runs (ctest -L verification).
+cosim_add_test(NAME flume_plic SOURCES test_plic.cpp LIBS flume_core LABELS unit)
+cosim_add_test(NAME flume_grid SOURCES test_grid.cpp LIBS flume_core LABELS unit)
+cosim_add_test(NAME flume_poisson SOURCES test_poisson.cpp LIBS flume_core LABELS unit)
+cosim_add_test(NAME flume_vof SOURCES test_vof.cpp LIBS flume_core LABELS unit)
+cosim_add_test(NAME flume_case_file SOURCES test_case.cpp LIBS flume_case LABELS unit)
+cosim_add_test(NAME flume_dt SOURCES test_dt.cpp LIBS flume_case LABELS unit)
+
+cosim_add_test(NAME flume_hydrostatic_quick SOURCES test_hydrostatic.cpp LIBS flume_case LABELS quick TIMEOUT 120)
+target_compile_definitions(flume_hydrostatic_quick PRIVATE HYDROSTATIC_T_END=0.5)
+cosim_add_test(NAME flume_dambreak_a10 SOURCES test_dambreak.cpp LIBS flume_case LABELS quick TIMEOUT 120)
+cosim_add_test(NAME flume_sloshing_quick SOURCES test_sloshing.cpp LIBS flume_case LABELS quick TIMEOUT 120)
+target_compile_definitions(flume_sloshing_quick PRIVATE SLOSHING_PERIODS=2.2)
+
+cosim_add_test(NAME flume_hydrostatic SOURCES test_hydrostatic.cpp LIBS flume_case LABELS verification TIMEOUT 600)
+target_compile_definitions(flume_hydrostatic PRIVATE HYDROSTATIC_T_END=2.0)
+cosim_add_test(NAME flume_dambreak_fine SOURCES test_dambreak.cpp LIBS flume_case LABELS verification TIMEOUT 900)
+target_compile_definitions(flume_dambreak_fine PRIVATE DAMBREAK_FINE=1)
+cosim_add_test(NAME flume_sloshing SOURCES test_sloshing.cpp LIBS flume_case LABELS verification TIMEOUT 900)
+target_compile_definitions(flume_sloshing PRIVATE SLOSHING_PERIODS=8.2)

@@ -1,0 +1,86 @@
+// Scenes shared by the flume tests and benchmarks: built from the committed case files, so a test
+// runs exactly what `flume run` runs.
+#pragma once
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cosim/case.hpp"
+#include "flume/config.hpp"
+#include "flume/flume.hpp"
+#include "flume/probes.hpp"
+#include "flume/run.hpp"
+
+namespace flume::test {
+
+inline std::string source(const std::string& rel) { return std::string(COSIM_SOURCE_DIR) + "/" + rel; }
+
+inline Config case_config(const std::string& rel, const std::vector<std::string>& overrides = {}) {
+  return config_from_case(cosim::load_case(source(rel), overrides));
+}
+
+/// Martin & Moyce (1952) surge-front points (T, Z) from the committed CSV (series,a_in,T,Z).
+inline std::vector<FrontPoint> martin_moyce(double T_min, double Z_max) {
+  std::ifstream in(source("cases/verification/data/martin_moyce_1952_n2_2.csv"));
+  std::vector<FrontPoint> out;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::stringstream ss(line);
+    std::string series, a, T, Z;
+    std::getline(ss, series, ',');
+    std::getline(ss, a, ',');
+    std::getline(ss, T, ',');
+    std::getline(ss, Z, ',');
+    const FrontPoint p{std::stod(T), std::stod(Z)};
+    if (p.T >= T_min && p.Z <= Z_max) out.push_back(p);
+  }
+  return out;
+}
+
+struct DamBreakResult {
+  std::vector<FrontPoint> front;  // every 0.01 s, Z = x/a, T = t sqrt(2g/a)
+  double volume_change = 0;       // relative, over the run
+  double F_min = 0, F_max = 1;
+  long steps = 0;
+  int cells = 0;
+  double max_clipped = 0;
+};
+
+/// The dam break of cases/verification/dambreak.toml at a/(10 refine), front sampled every 0.01 s.
+inline DamBreakResult run_dambreak(int refine, double t_end = 0.42) {
+  const double a = 0.146, g = 9.81;
+  Flume fl(case_config("cases/verification/dambreak.toml", {"flume.grid.refine=" + std::to_string(refine)}));
+  DamBreakResult r;
+  r.cells = fl.grid().cells();
+  const double V0 = fl.water_volume();
+  r.front.push_back({0.0, surge_front(fl) / a});
+  double next = 0.01;
+  while (fl.time() < t_end - 1e-9) {
+    fl.stop_at(std::min(next, t_end));
+    fl.step();
+    ++r.steps;
+    r.max_clipped = std::max(r.max_clipped, std::abs(fl.last().vof_clipped));
+    if (fl.time() >= next - 1e-9) {
+      r.front.push_back({fl.time() * std::sqrt(2 * g / a), surge_front(fl) / a});
+      next += 0.01;
+    }
+  }
+  r.volume_change = (fl.water_volume() - V0) / V0;
+  r.F_min = 1;
+  r.F_max = 0;
+  for (double F : fl.fields().F) {
+    r.F_min = std::min(r.F_min, F);
+    r.F_max = std::max(r.F_max, F);
+  }
+  return r;
+}
+
+}  // namespace flume::test

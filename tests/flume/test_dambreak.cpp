@@ -1,0 +1,54 @@
+// Dam break against Martin & Moyce (1952), n^2 = 2 (cases/verification/dambreak.toml).
+//
+// Surge front Z = x/a against T = t sqrt(2 g / a), the front as the peers' comparisons define it
+// (surge_front). Metric: at each Martin & Moyce point with T >= 0.8 and Z <= 3.5, the error
+// e = (Z_sim(T - s) - Z_MM(T)) / Z_MM(T), RMS over the points, for the best shift s in [0, 0.4]:
+// the experiment's front lags every simulation (gate removal; interFoam 1.5-3 %, Gerris 6.7 % at
+// a/20 and 4 % at a/40). Bound: 5 % at each resolution, the finer no worse. The water volume
+// must stay to 1e-8 (relative) and F in [0, 1].
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "scenes.hpp"
+
+using namespace flume;
+
+namespace {
+struct Score {
+  double raw, shift, rms;
+};
+
+Score score(const test::DamBreakResult& r) {
+  const auto mm = test::martin_moyce(0.8, 3.5);
+  EXPECT_EQ(mm.size(), 8u) << "Martin & Moyce points with T >= 0.8, Z <= 3.5";
+  const double raw = front_rms(r.front, mm, 0.0);
+  const auto best = best_front_shift(r.front, mm, 0.0, 0.4, 0.005);
+  return {raw, best[0], best[1]};
+}
+
+Score check(int refine) {
+  const test::DamBreakResult r = test::run_dambreak(refine);
+  const Score s = score(r);
+  std::printf("a/%d: %d cells, %ld steps, front RMS error %.2f %% unshifted, %.2f %% at the best shift s = %.3f; "
+              "volume change %.2e, F in [%.3g, %.3g], largest clipped volume %.1e m^2\n",
+              10 * refine, r.cells, r.steps, 100 * s.raw, 100 * s.rms, s.shift, r.volume_change, r.F_min, r.F_max,
+              r.max_clipped);
+  EXPECT_LT(s.rms, 0.05) << "RMS front error at the best shift, a/" << 10 * refine;
+  EXPECT_LT(std::abs(r.volume_change), 1e-8);
+  EXPECT_GE(r.F_min, 0.0);
+  EXPECT_LE(r.F_max, 1.0);
+  return s;
+}
+}  // namespace
+
+#ifdef DAMBREAK_FINE
+TEST(DamBreak, A20AndA40WithinFivePercentFinerNoWorse) {
+  const Score s20 = check(2);
+  const Score s40 = check(4);
+  // "no worse": within the digitising noise of the reference (0.5 percentage point)
+  EXPECT_LE(s40.rms, s20.rms + 0.005);
+}
+#else
+TEST(DamBreak, A10WithinFivePercent) { check(1); }
+#endif

@@ -1,0 +1,86 @@
+// The pressure solve: a variable-coefficient 5-point problem with a density ratio of 1000 (water
+// under air), closed (singular) and with a fixed-pressure side; the three solvers agree and the
+// multigrid preconditioner keeps CG at a few iterations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "flume/poisson.hpp"
+
+using namespace flume;
+
+namespace {
+Stencil water_under_air(int nx, int ny, bool open_top) {
+  Stencil A;
+  A.resize(nx, ny);
+  auto rho = [&](int j) { return j < ny / 2 ? 1000.0 : 1.0; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int c = i + nx * j;
+      if (i + 1 < nx) {
+        A.e[c] = 1.0 / rho(j);
+        A.d[c] += A.e[c];
+        A.d[c + 1] += A.e[c];
+      }
+      if (j + 1 < ny) {
+        A.n[c] = 2.0 / (rho(j) + rho(j + 1));
+        A.d[c] += A.n[c];
+        A.d[c + nx] += A.n[c];
+      }
+    }
+  if (open_top)
+    for (int i = 0; i < nx; ++i) A.d[i + nx * (ny - 1)] += 2.0 / rho(ny - 1);
+  A.singular = !open_top;
+  return A;
+}
+
+double residual(const Stencil& A, const std::vector<double>& b, const std::vector<double>& p) {
+  std::vector<double> q(p.size());
+  A.apply(p.data(), q.data());
+  double r = 0, n = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    r += (b[k] - q[k]) * (b[k] - q[k]);
+    n += b[k] * b[k];
+  }
+  return std::sqrt(r / n);
+}
+}  // namespace
+
+class PoissonCase : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PoissonCase, SolversAgreeAndConverge) {
+  const bool open_top = GetParam();
+  const int nx = 96, ny = 48;  // not powers of two below 3 levels
+  Stencil A = water_under_air(nx, ny, open_top);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> b0(nx * ny);
+  for (auto& x : b0) x = U(rng);
+  std::vector<std::vector<double>> sol;
+  for (const char* kind : {"mg-cg", "jacobi-cg", "eigen-ic-cg"}) {
+    PoissonSolver s(kind);
+    std::vector<double> b = b0, p(nx * ny, 0.0);
+    const SolveStats st = s.solve(A, b, p, 1e-10, 5000);
+    EXPECT_LE(residual(A, b, p), 2e-10) << kind;
+    if (std::string(kind) == "mg-cg") {
+      EXPECT_LE(st.iterations, 25) << "multigrid-preconditioned CG";
+    }
+    if (A.singular) {  // compare up to the constant
+      double m = 0;
+      for (double x : p) m += x;
+      for (double& x : p) x -= m / p.size();
+    }
+    sol.push_back(p);
+  }
+  double scale = 0;
+  for (double x : sol[0]) scale = std::max(scale, std::abs(x));
+  for (std::size_t k = 0; k < sol[0].size(); ++k) {
+    EXPECT_NEAR(sol[1][k], sol[0][k], 1e-6 * scale);
+    EXPECT_NEAR(sol[2][k], sol[0][k], 1e-6 * scale);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ClosedAndOpen, PoissonCase, ::testing::Values(false, true));
+
+TEST(Poisson, UnknownSolverIsRefused) { EXPECT_THROW(PoissonSolver("sor"), std::invalid_argument); }

@@ -1,0 +1,73 @@
+// VOF advection (Weymouth & Yue 2010 split PLIC): a disc in solid-body rotation (the test of
+// Rider & Kothe 1998, J. Comput. Phys. 141:112) on a non-uniform grid. The face velocities
+// u = -omega (y - yc), v = omega (x - xc) are discretely divergence-free, so the water volume must
+// stay to round-off and F within [0, 1]; after a full turn the disc comes back with a small
+// geometric error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flume/favor.hpp"
+#include "flume/grid.hpp"
+#include "flume/vof.hpp"
+
+using namespace flume;
+
+TEST(Vof, RotatingDiscKeepsVolumeAndBounds) {
+  // 1 m x 1 m, graded: 0.02 m cells in the middle band, 0.025 m outside (non-uniform on purpose)
+  GridSpec s{{{0, 0.3, 0.025}, {0.3, 0.7, 0.02}, {0.7, 1.0, 0.025}}, {{0, 0.3, 0.025}, {0.3, 0.7, 0.02}, {0.7, 1.0, 0.025}}, 1};
+  Grid g = make_grid(s);
+  Apertures ap = cut_cells(g, {});
+  const double xc = 0.5, yc = 0.5, R = 0.15, x0 = 0.5, y0 = 0.72;
+  std::vector<double> F(g.cells(), 0.0), F0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const int n = 40;
+      int in = 0;
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+          const double x = g.xf[i] + (a + 0.5) * g.dx[i] / n, y = g.yf[j] + (b + 0.5) * g.dy[j] / n;
+          in += std::hypot(x - x0, y - y0) < R;
+        }
+      F[g.c(i, j)] = double(in) / (n * n);
+    }
+  F0 = F;
+  const double omega = 2 * M_PI;  // one turn per second
+  std::vector<double> u(g.nfx()), v(g.nfy());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i <= g.nx; ++i) u[g.fx(i, j)] = (i == 0 || i == g.nx) ? 0.0 : -omega * (g.yc[j] - yc);
+  for (int j = 0; j <= g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) v[g.fy(i, j)] = (j == 0 || j == g.ny) ? 0.0 : omega * (g.xc[i] - xc);
+  Vof vof(g, ap, {BoundaryKind::NoSlip, BoundaryKind::NoSlip, BoundaryKind::NoSlip, BoundaryKind::NoSlip}, 1e-12);
+  auto volume = [&] {
+    double s = 0;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) s += F[g.c(i, j)] * g.dx[i] * g.dy[j];
+    return s;
+  };
+  const double V0 = volume();
+  const double umax = omega * 0.5 * std::sqrt(2.0);
+  const int steps = int(std::ceil(1.0 / (0.45 * 0.02 / umax)));
+  const double dt = 1.0 / steps;
+  double clipped = 0, Fmin = 0, Fmax = 1;
+  for (int n = 0; n < steps; ++n) {
+    clipped += vof.advect(F, u, v, dt, n % 2 == 0);
+    for (double f : F) {
+      Fmin = std::min(Fmin, f);
+      Fmax = std::max(Fmax, f);
+    }
+  }
+  EXPECT_NEAR(volume(), V0, 1e-12 * V0) << "volume kept to round-off";
+  EXPECT_GE(Fmin, 0.0);
+  EXPECT_LE(Fmax, 1.0);
+  EXPECT_LT(std::abs(clipped), 1e-12 * V0);
+  // shape error after one turn, L1 over the disc area; PLIC with Youngs normals reaches a few
+  // per cent at ~15 cells per radius (Rider & Kothe 1998 report ~1e-2 .. 5e-2 for such set-ups)
+  double e = 0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) e += std::abs(F[g.c(i, j)] - F0[g.c(i, j)]) * g.dx[i] * g.dy[j];
+  EXPECT_LT(e / (M_PI * R * R), 0.05);
+  RecordProperty("L1_shape_error", std::to_string(e / (M_PI * R * R)));
+  std::printf("rotation: %d steps, L1 shape error %.4f, volume change %.2e\n", steps, e / (M_PI * R * R),
+              (volume() - V0) / V0);
+}
