@@ -1,0 +1,139 @@
+#include "endpoint.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "cosim/errors.hpp"
+
+namespace coupler {
+
+Endpoint::Endpoint(const std::string& segment_name, Side side, double timeout_s)
+    : seg_(Segment::attach(segment_name)), side_(side), timeout_s_(timeout_s), parent_(getppid()) {
+  me_ = &seg_.header().side[static_cast<int>(side)];
+  if (me_->attached.exchange(1) != 0)
+    throw cosim::RunError(fmt::format("segment {}: a {} is attached already", segment_name, side_name(side)));
+  heartbeat();
+}
+
+Endpoint::~Endpoint() = default;
+
+void Endpoint::require(Step s, const char* call) const {
+  static const char* names[] = {"attached", "ready (panels published / read)", "inside a window", "over"};
+  if (step_ != s)
+    throw cosim::RunError(fmt::format("coupling: {} called while {} ({} expected)", call,
+                                      names[static_cast<int>(step_)], names[static_cast<int>(s)]));
+}
+
+void Endpoint::heartbeat() { me_->heartbeat_ns.store(monotonic_ns(), std::memory_order_relaxed); }
+
+RunState Endpoint::state() const { return static_cast<RunState>(seg_.header().state.load()); }
+
+bool Endpoint::keep_waiting() {
+  heartbeat();
+  // The coordinator is our parent: when it is gone, nobody will open another window.
+  if (getppid() != parent_) return false;
+  RunState s = state();
+  return s != RunState::Failed && s != RunState::Finished;
+}
+
+void Endpoint::publish_panels(std::span<const double> panels, double proposed_dt) {
+  require(Step::Attached, "publish_panels");
+  if (side_ != Side::Flume) throw cosim::RunError("coupling: only the flume publishes panels");
+  if (panels.size() % 5 != 0) throw cosim::RunError("coupling: panels must be rows of 5 values");
+  std::size_t n = panels.size() / 5;
+  if (n > seg_.capacity())
+    throw cosim::RunError(fmt::format("coupling: {} panels, but the segment holds {} (coupling.max_panels)", n,
+                                      seg_.capacity()));
+  std::copy(panels.begin(), panels.end(), seg_.panels().begin());
+  Header& h = seg_.header();
+  h.panel_hash = panel_hash(panels);
+  me_->proposed_dt = proposed_dt;
+  h.panel_count.store(static_cast<std::uint32_t>(n), std::memory_order_release);
+  panel_count_ = static_cast<std::uint32_t>(n);
+  std::uint32_t created = static_cast<std::uint32_t>(RunState::Created);
+  h.state.compare_exchange_strong(created, static_cast<std::uint32_t>(RunState::Ready));
+  step_ = Step::Ready;
+}
+
+std::span<const double> Endpoint::wait_panels() {
+  require(Step::Attached, "wait_panels");
+  const auto start = monotonic_ns();
+  while (state() == RunState::Created) {
+    if (!keep_waiting()) throw cosim::RunError("coupling: the run stopped before the flume published its panels");
+    if ((monotonic_ns() - start) * 1e-9 > timeout_s_)
+      throw cosim::RunError(fmt::format("coupling: no panels from the flume after {} s", timeout_s_));
+    usleep(2000);
+  }
+  panel_count_ = seg_.panel_count();
+  auto p = seg_.panels().first(std::size_t(panel_count_) * 5);
+  if (panel_hash(p) != seg_.header().panel_hash) throw cosim::RunError("coupling: panel geometry hash mismatch");
+  step_ = Step::Ready;
+  return p;
+}
+
+std::optional<Endpoint::Window> Endpoint::next_window() {
+  require(Step::Ready, "next_window");
+  if (!wait_on(me_->go, [this] { return keep_waiting(); })) {
+    step_ = Step::Over;
+    return std::nullopt;
+  }
+  const Header& h = seg_.header();
+  RunState s = state();
+  if (s == RunState::Finished || s == RunState::Failed) {
+    step_ = Step::Over;
+    return std::nullopt;
+  }
+  step_ = Step::InWindow;
+  heartbeat();
+  return Window{h.window_start, h.window_end, h.window_seq.load()};
+}
+
+std::span<const double> Endpoint::pressure_in() {
+  require(Step::InWindow, "pressure_in");
+  return seg_.pressure(seg_.header().pressure_read.load()).first(panel_count_);
+}
+std::span<double> Endpoint::pressure_out() {
+  require(Step::InWindow, "pressure_out");
+  return seg_.pressure(1 - seg_.header().pressure_read.load()).first(panel_count_);
+}
+std::span<const double> Endpoint::velocity_in() {
+  require(Step::InWindow, "velocity_in");
+  return seg_.velocity(seg_.header().velocity_read.load()).first(std::size_t(panel_count_) * 2);
+}
+std::span<double> Endpoint::velocity_out() {
+  require(Step::InWindow, "velocity_out");
+  return seg_.velocity(1 - seg_.header().velocity_read.load()).first(std::size_t(panel_count_) * 2);
+}
+std::span<double> Endpoint::caisson_out() {
+  require(Step::InWindow, "caisson_out");
+  return seg_.caisson(1 - seg_.header().velocity_read.load());
+}
+std::span<const double> Endpoint::caisson_in() {
+  require(Step::InWindow, "caisson_in");
+  return seg_.caisson(seg_.header().velocity_read.load());
+}
+
+void Endpoint::finish_window(double proposed_dt, double seconds, std::uint32_t substeps) {
+  require(Step::InWindow, "finish_window");
+  me_->proposed_dt = proposed_dt;
+  me_->window_seconds = seconds;
+  me_->substeps = substeps;
+  me_->done_seq.store(seg_.header().window_seq.load());
+  heartbeat();
+  step_ = Step::Ready;
+  me_->done.post();
+}
+
+void Endpoint::fail(const std::string& message, int code) {
+  std::size_t n = std::min(message.size(), sizeof(me_->error_message) - 1);
+  std::memcpy(me_->error_message, message.data(), n);
+  me_->error_message[n] = '\0';
+  me_->error_code.store(code == 0 ? 1 : code);
+  me_->done.post();  // wake the coordinator if it waits for this side
+  step_ = Step::Over;
+}
+
+}  // namespace coupler

@@ -1,0 +1,63 @@
+// A solver's end of the coupling: the flume or the DEM attaches to the run's segment, publishes
+// or reads the panels, then takes the windows the coordinator opens, one at a time.
+//
+// Lifecycle (checked at every call; a call in the wrong state names the missing step):
+//   attached --publish_panels (flume) | wait_panels (dem)--> ready --next_window--> in window
+//   --finish_window--> ready ... next_window returns nothing when the run is over.
+#pragma once
+#include <optional>
+#include <span>
+#include <string>
+
+#include "segment.hpp"
+
+namespace coupler {
+
+class Endpoint {
+ public:
+  /// Attach as `side`. `timeout_s`: how long to wait for the coordinator before giving up.
+  Endpoint(const std::string& segment_name, Side side, double timeout_s = 120.0);
+  ~Endpoint();
+
+  /// Flume: the panels (n x 5: x, y, nx, ny, length) and its first stable step proposal.
+  void publish_panels(std::span<const double> panels, double proposed_dt);
+  /// DEM: wait until the flume has published its panels; returns them (n x 5).
+  std::span<const double> wait_panels();
+
+  struct Window {
+    double t0, t1;
+    std::uint64_t seq;
+  };
+  /// Wait for the next window; nothing when the run finished or failed (see state()).
+  std::optional<Window> next_window();
+
+  std::span<const double> pressure_in();  // DEM: panel pressures of the last completed flume window
+  std::span<double> pressure_out();       // flume: write this window's panel pressures here
+  std::span<const double> velocity_in();  // flume: panel velocities (u, v per panel) from the DEM
+  std::span<double> velocity_out();       // DEM: write this window's panel velocities here
+  std::span<double> caisson_out();        // DEM: caisson x, y, theta at the window's end
+  std::span<const double> caisson_in();   // flume: the caisson state beside velocity_in
+
+  /// Close the window: the side's proposal for the next window (flume), its wall time, sub-steps.
+  void finish_window(double proposed_dt, double seconds, std::uint32_t substeps = 0);
+  /// Report a failure: the coordinator stops the run and names this side and the message.
+  void fail(const std::string& message, int code = 1);
+  void heartbeat();
+  RunState state() const;
+  std::uint32_t panel_count() const { return panel_count_; }
+
+ private:
+  enum class Step { Attached, Ready, InWindow, Over };
+  void require(Step s, const char* call) const;
+  bool keep_waiting();
+
+  Segment seg_;
+  Side side_;
+  SideBlock* me_;
+  double timeout_s_;
+  pid_t parent_;
+  Step step_ = Step::Attached;
+  std::uint32_t panel_count_ = 0;
+};
+
+}  // namespace coupler

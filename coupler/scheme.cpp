@@ -1,0 +1,121 @@
+#include "scheme.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "cosim/errors.hpp"
+
+namespace coupler {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+Coordinator::Coordinator(Segment& segment, Scheme scheme, double max_window, double heartbeat_timeout_s,
+                         std::function<bool(Side)> alive)
+    : seg_(segment), scheme_(scheme), max_window_(max_window), timeout_s_(heartbeat_timeout_s),
+      alive_(std::move(alive)) {}
+
+void Coordinator::check_error(Side s) {
+  const SideBlock& b = seg_.header().side[static_cast<int>(s)];
+  if (b.error_code.load() != 0) {
+    char msg[sizeof b.error_message + 1] = {};
+    std::memcpy(msg, b.error_message, sizeof b.error_message);  // bounded: never trust a terminator
+    throw PartnerFailed{s, msg};
+  }
+}
+
+void Coordinator::wait_ready(double timeout_s) {
+  Header& h = seg_.header();
+  auto start = std::chrono::steady_clock::now();
+  while (!(h.side[0].attached.load() && h.side[1].attached.load() &&
+           h.state.load() == static_cast<std::uint32_t>(RunState::Ready))) {
+    for (Side s : {Side::Flume, Side::Dem}) {
+      check_error(s);
+      if (!alive_(s)) throw PartnerFailed{s, "ended before the first window"};
+    }
+    if (seconds_since(start) > timeout_s)
+      throw PartnerFailed{h.side[0].attached.load() ? Side::Dem : Side::Flume,
+                          fmt::format("not ready after {} s", timeout_s)};
+    usleep(2000);
+  }
+  (void)seg_.panel_count();  // checked against the capacity
+  h.state.store(static_cast<std::uint32_t>(RunState::Running));
+}
+
+void Coordinator::wait_done(Side s) {
+  SideBlock& b = seg_.header().side[static_cast<int>(s)];
+  bool ok = wait_on(b.done, [&] {
+    if (b.error_code.load() != 0) return false;
+    if (!alive_(s)) return false;
+    double silent = (monotonic_ns() - b.heartbeat_ns.load()) * 1e-9;
+    return silent < timeout_s_;
+  });
+  check_error(s);
+  if (!ok) {
+    if (!alive_(s)) throw PartnerFailed{s, "the process ended in the middle of a window"};
+    throw PartnerFailed{s, fmt::format("no heartbeat for {} s (hung?)", timeout_s_)};
+  }
+}
+
+WindowReport Coordinator::run_window(double t0, double t_end) {
+  auto start = std::chrono::steady_clock::now();
+  Header& h = seg_.header();
+  SideBlock& flume = h.side[0];
+  SideBlock& dem = h.side[1];
+  double proposal = flume.proposed_dt > 0 ? flume.proposed_dt : max_window_;
+  double dt = std::min({proposal, max_window_, t_end - t0});
+  // Do not leave a sliver of a window at the end.
+  if (t_end - (t0 + dt) < 1e-9 * std::max(1.0, t_end)) dt = t_end - t0;
+  h.window_start = t0;
+  h.window_end = t0 + dt;
+  h.window_seq.fetch_add(1);
+  if (scheme_ == Scheme::Parallel) {
+    flume.go.post();
+    dem.go.post();
+    wait_done(Side::Flume);
+    wait_done(Side::Dem);
+    h.pressure_read.store(1 - h.pressure_read.load());
+    h.velocity_read.store(1 - h.velocity_read.load());
+  } else {
+    flume.go.post();
+    wait_done(Side::Flume);
+    h.pressure_read.store(1 - h.pressure_read.load());
+    dem.go.post();
+    wait_done(Side::Dem);
+    h.velocity_read.store(1 - h.velocity_read.load());
+  }
+  WindowReport r;
+  r.t_end = h.window_end;
+  r.dt = dt;
+  r.substeps = dem.substeps;
+  r.flume_seconds = flume.window_seconds;
+  r.dem_seconds = dem.window_seconds;
+  double total = seconds_since(start);
+  double busy = scheme_ == Scheme::Parallel ? std::max(r.flume_seconds, r.dem_seconds)
+                                            : r.flume_seconds + r.dem_seconds;
+  r.exchange_seconds = std::max(0.0, total - busy);
+  return r;
+}
+
+void Coordinator::finish() {
+  Header& h = seg_.header();
+  h.state.store(static_cast<std::uint32_t>(RunState::Finished));
+  h.side[0].go.post();
+  h.side[1].go.post();
+}
+
+void Coordinator::abort() {
+  Header& h = seg_.header();
+  h.state.store(static_cast<std::uint32_t>(RunState::Failed));
+  h.side[0].go.post();
+  h.side[1].go.post();
+}
+
+}  // namespace coupler

@@ -1,0 +1,20 @@
+// The waiting policy of the transport: spin a little, then block in slices (segment.hpp).
+#pragma once
+#include <boost/date_time/posix_time/posix_time_types.hpp>
+
+namespace coupler {
+
+template <class KeepWaiting>
+bool wait_on(boost::interprocess::interprocess_semaphore& sem, KeepWaiting&& keep_waiting, int slice_ms) {
+  // The partner often answers within microseconds (a short window, or the other core idle):
+  // a bounded spin saves the futex round trip without burning a core.
+  for (int i = 0; i < 2000; ++i)
+    if (sem.try_wait()) return true;
+  for (;;) {
+    auto until = boost::posix_time::microsec_clock::universal_time() + boost::posix_time::milliseconds(slice_ms);
+    if (sem.timed_wait(until)) return true;
+    if (!keep_waiting()) return false;
+  }
+}
+
+}  // namespace coupler
