@@ -126,8 +126,10 @@ void read_force_file(const cosim::Case& b, const std::string& path, ForceHistory
 
 void set_history(const cosim::Case& b, const std::vector<std::vector<double>>& rows, ForceHistory& f) {
   for (const auto& r : rows) f.t.push_back(r[0]), f.hx.push_back(r[1]), f.hy.push_back(r[2]), f.hm.push_back(r[3]);
+  // Times must not decrease; two equal times make a jump (a rectangular pulse), three may not.
   for (std::size_t k = 1; k < f.t.size(); ++k)
-    if (!(f.t[k] > f.t[k - 1])) b.fail("force_history", "times must increase");
+    if (f.t[k] < f.t[k - 1] || (k > 1 && f.t[k] == f.t[k - 2]))
+      b.fail("force_history", "times must increase (two rows may share a time, for a jump)");
 }
 
 int read_body(const cosim::Case& b, Scene& s) {

@@ -23,6 +23,7 @@ StabilityReport stability_report(const Scene& s) {
   // immobile members (fixed discs, walls) that a mover can hit.
   std::vector<double> m_n(nm, kInf), m_s(nm, kInf);
   std::vector<char> present(nm, 0);
+  std::vector<int> only_body(nm, -2);  // -2: no disc yet; -1: free discs or several bodies; else that body
   const Particles& p = s.particles;
   const Bodies& B = s.bodies;
   std::vector<double> body_reach(B.size(), 0.0);
@@ -34,6 +35,7 @@ StabilityReport stability_report(const Scene& s) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int a = p.material[i];
     present[a] = 1;
+    only_body[a] = (only_body[a] == -2 || only_body[a] == p.body[i]) && p.body[i] >= 0 ? p.body[i] : -1;
     double mn = kInf, ms = kInf;
     if (p.body[i] >= 0) {
       const auto b = static_cast<std::size_t>(p.body[i]);
@@ -55,6 +57,7 @@ StabilityReport stability_report(const Scene& s) {
   for (int a = 0; a < nm; ++a)
     for (int b = a; b < nm; ++b) {
       if (!present[a] || !present[b] || (!(m_n[a] < kInf) && !(m_n[b] < kInf))) continue;
+      if (a == b && only_body[a] >= 0) continue;  // members of one body never touch each other
       const PairLaw& L = s.laws(a, b);
       PairStability ps;
       ps.a = a, ps.b = b;

@@ -10,7 +10,6 @@ compared with rigid-body mechanics (REFERENCES 6.2), mu the pair's friction:
   free disc:                         tan < 3 mu: a = (2/3) g sin;     else g (sin - mu cos)
 "Sticks": it moves less than 1e-5 m over the last 0.5 s. --check exits 1 on a miss.
 """
-import argparse
 import math
 import sys
 import tomllib
@@ -18,15 +17,11 @@ import tomllib
 import h5py
 import numpy as np
 
+from dem_checks import arguments, figure, save
+
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('file')
-    ap.add_argument('--check', action='store_true')
-    ap.add_argument('--plot')
-    ap.add_argument('--tol', type=float, default=0.005)
-    ap.add_argument('--t0', type=float, default=0.2)
-    a = ap.parse_args()
+    a = arguments(__doc__, 0.005, t0=0.2)
     with h5py.File(a.file, 'r') as f:
         case = tomllib.loads(f.attrs['case'])
         t = f['/particles/time'][:]
@@ -69,20 +64,13 @@ def main():
         bad += not ok
         results.append((f'{name} ({kind}, {deg:.0f} deg)', s, want))
     if a.plot:
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(7, 4.5))
+        fig, ax = figure((7, 4.5))
         for label, s, want in results:
             line, = ax.plot(t, s, label=label)
             if want:
                 ax.plot(t, 0.5 * want * t ** 2, ':', color=line.get_color(), lw=1)
-        ax.set_xlabel('t (s)')
-        ax.set_ylabel('sliding distance down the slope (m)')
-        ax.set_title('Incline (dotted: analytic a t^2/2 from rest)')
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(a.plot, dpi=120)
+        save(fig, ax, a.plot, 't (s)', 'sliding distance down the slope (m)',
+             'Incline (dotted: analytic a t^2/2 from rest)', legend_size=8)
     if a.check and (bad or not results):
         sys.exit(1)
 

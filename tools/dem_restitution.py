@@ -11,13 +11,14 @@ file: the linear spring-dashpot impact (m_eff = the disc's mass against a fixed 
   clamp:             the contact ends when k x + c x' = 0 (no tension), found by bisection
 (Schwager & Poeschel 2007). --check exits 1 when a value is off by more than --tol (relative).
 """
-import argparse
 import math
 import sys
 import tomllib
 
 import h5py
 import numpy as np
+
+from dem_checks import arguments, figure, save
 
 TABLE1 = {'rubble-rubble': (6.2e3, 89.0), 'other': (6.2e4, 281.0)}  # (k_n, c_n), Amamori et al. Table 1
 
@@ -92,12 +93,7 @@ def analyse(path):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('file')
-    ap.add_argument('--check', action='store_true')
-    ap.add_argument('--plot')
-    ap.add_argument('--tol', type=float, default=0.01)
-    a = ap.parse_args()
+    a = arguments(__doc__, 0.01)
     res = analyse(a.file)
     bad = 0
     for r in res:
@@ -107,22 +103,15 @@ def main():
         print(f"{r['label']:<22} divider {r['divider']:<5}  e {r['e']:.5f} (analytic {r['e_want']:.5f}, {de:+.1e})  "
               f"t_c {r['t_c']:.5f} s (analytic {r['tc_want']:.5f}, {dt:+.1e})  {'ok' if ok else 'OFF'}")
     if a.plot:
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(7, 4))
+        fig, ax = figure()
         for r in res:
             ax.plot(r['t'], 1e3 * r['gap'], label=f"{r['label']}: e = {r['e']:.4f}")
             t_in = r['t'][np.argmax(r['gap'] <= 0)]
             tt = np.linspace(t_in + r['tc_want'], r['t'][-1], 2)
             ax.plot(tt, 1e3 * r['e_want'] * r['v0'] * (tt - tt[0]), 'k:', lw=1)
         ax.axhline(0, color='grey', lw=0.5)
-        ax.set_xlabel('t (s)')
-        ax.set_ylabel('bounce height: gap to the obstacle (mm)')
-        ax.set_title('Restitution (dotted: analytic rebound e v_in after t_c)')
-        ax.legend()
-        fig.tight_layout()
-        fig.savefig(a.plot, dpi=120)
+        save(fig, ax, a.plot, 't (s)', 'bounce height: gap to the obstacle (mm)',
+             'Restitution (dotted: analytic rebound e v_in after t_c)')
     if a.check and (bad or not res):
         sys.exit(1)
 

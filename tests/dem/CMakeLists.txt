@@ -10,3 +10,8 @@ set(DEM_LAYOUT_CHECK "${CMAKE_SOURCE_DIR}/../shared/tools/check_layout.py" CACHE
 cosim_add_test(NAME test_dem_cases SOURCES test_cases.cpp LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_cases PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_cases dem)
+
+# Benchmark (label bench, not part of the default run): particle-steps per CPU second of the
+# packing case at 1,000 / 10,000 / 50,000 discs.
+add_test(NAME bench_dem_packing COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_packing.sh ${CMAKE_BINARY_DIR}/bin/dem)
+set_tests_properties(bench_dem_packing PROPERTIES LABELS bench TIMEOUT 1800)

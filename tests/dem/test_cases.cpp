@@ -42,34 +42,55 @@ void check_layout(const std::string& file) {
   EXPECT_EQ(r.code, 0) << r.output;
 }
 
-TEST(DemCases, RestitutionPaperDivider) {
-  Result r = sh(dem_run("restitution.toml", "rest/dem.h5"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = sh(kSrc + "/tools/dem_restitution.py --check " + kOut + "/rest/dem.h5");
+/// Run a case, then its check script on the result; returns the script's output.
+std::string run_and_check(const std::string& c, const std::string& out, const std::string& script,
+                          const std::string& sets = "", const std::string& check = "--check") {
+  Result r = sh(dem_run(c, out, sets));
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = sh(kSrc + "/tools/" + script + " " + check + " " + kOut + "/" + out);
   std::printf("%s", r.output.c_str());
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("divider paper"), std::string::npos);
-  check_layout("rest/dem.h5");
+  return r.output;
+}
+
+TEST(DemCases, RestitutionPaperDivider) {
+  const std::string report = run_and_check("restitution.toml", "rest/dem.h5", "dem_restitution.py");
+  EXPECT_NE(report.find("divider paper"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(kOut + "/rest/dem.xmf"));
+  check_layout("rest/dem.h5");
 }
 
 TEST(DemCases, RestitutionClamp) {
-  Result r = sh(dem_run("restitution.toml", "rest_clamp/dem.h5",
-                        "--set 'dem.pair[0].divider=clamp' --set 'dem.pair[1].divider=clamp'"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = sh(kSrc + "/tools/dem_restitution.py --check " + kOut + "/rest_clamp/dem.h5");
-  std::printf("%s", r.output.c_str());
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("divider clamp"), std::string::npos);
+  const std::string report = run_and_check("restitution.toml", "rest_clamp/dem.h5", "dem_restitution.py",
+                                           "--set 'dem.pair[0].divider=clamp' --set 'dem.pair[1].divider=clamp'");
+  EXPECT_NE(report.find("divider clamp"), std::string::npos);
 }
 
 TEST(DemCases, Incline) {
-  Result r = sh(dem_run("incline.toml", "incline/dem.h5"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = sh(kSrc + "/tools/dem_incline.py --check " + kOut + "/incline/dem.h5");
-  std::printf("%s", r.output.c_str());
-  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string report = run_and_check("incline.toml", "incline/dem.h5", "dem_incline.py");
+  EXPECT_NE(report.find("clump20"), std::string::npos);
   check_layout("incline/dem.h5");
+}
+
+// REFERENCES 4.3 (Newmark 1965): rectangular pulse S = 0.19620 m, triangular S = 0.09606 m.
+TEST(DemCases, SlidingBlockUnderPulses) {
+  std::string report = run_and_check("sliding_block.toml", "slide_rect/dem.h5", "dem_sliding.py", "",
+                                     "--check --tol 0.01");
+  EXPECT_NE(report.find("closed form (rectangle) 0.19620"), std::string::npos) << report;
+  report = run_and_check("sliding_block.toml", "slide_tri/dem.h5", "dem_sliding.py",
+                         "--set 'dem.body[0].force_history=[[0.5, 0, 0, 0], [0.7, 2746.8, 0, 0], [0.9, 0, 0, 0]]'",
+                         "--check --tol 0.01");
+  EXPECT_NE(report.find("closed form (triangle) 0.09606"), std::string::npos) << report;
+  check_layout("slide_rect/dem.h5");
+}
+
+TEST(DemCases, SlidingBlockConvergesAsTheSpringsStiffen) {
+  // Table 1's springs: about 4.6 % too far (within 6 %, not within 1 %); x10^4: within 0.1 %.
+  run_and_check("sliding_block.toml", "slide_soft/dem.h5", "dem_sliding.py", "--set 'dem.pair[0].stiffen=1'",
+                "--check --tol 0.06");
+  EXPECT_EQ(sh(kSrc + "/tools/dem_sliding.py --check --tol 0.01 " + kOut + "/slide_soft/dem.h5").code, 1);
+  run_and_check("sliding_block.toml", "slide_hard/dem.h5", "dem_sliding.py", "--set 'dem.pair[0].stiffen=1e4'",
+                "--check --tol 0.001");
 }
 
 TEST(DemCases, TimeStepAboveTheLimitIsRefusedOrLimited) {

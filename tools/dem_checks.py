@@ -1,0 +1,30 @@
+"""Shared command line and plotting of the DEM case checks (dem_restitution.py, dem_incline.py,
+dem_sliding.py): DEM.h5 [--check] [--plot OUT.png] [--tol T]."""
+import argparse
+
+
+def arguments(doc, tol, **extra):
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('file')
+    ap.add_argument('--check', action='store_true', help='exit 1 when a value is off by more than --tol')
+    ap.add_argument('--plot', help='write a PNG figure')
+    ap.add_argument('--tol', type=float, default=tol, help='relative tolerance')
+    for name, default in extra.items():
+        ap.add_argument('--' + name, type=float, default=default)
+    return ap.parse_args()
+
+
+def figure(size=(7, 4)):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    return plt.subplots(figsize=size)
+
+
+def save(fig, ax, path, xlabel, ylabel, title, legend_size=None):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=legend_size)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
