@@ -81,14 +81,17 @@ def plot_diagnostics(f, out, title):
     save(fig, out)
 
 
-def plot_snapshot(flume, dem, out):
-    fig, ax = plt.subplots(figsize=(11, 4.5))
+def draw_state(ax, flume, dem, xlim=None):
+    """The last VOF snapshot (water blue, solid grey when the file has /grid/open) and the particles."""
     t = None
     if flume is not None and '/fields/F' in flume and flume['/fields/F'].shape[0] > 0:
         xf, yf = flume['/grid/xf'][()], flume['/grid/yf'][()]
         F = flume['/fields/F'][-1]
         t = flume['/fields/time'][-1]
         ax.pcolormesh(xf, yf, F, cmap='Blues', vmin=0, vmax=1.2, shading='flat')
+        if '/grid/open' in flume:
+            solid = np.ma.masked_less(1.0 - flume['/grid/open'][()], 0.5)
+            ax.pcolormesh(xf, yf, solid, cmap='Greys', vmin=0, vmax=1.6, shading='flat')
     if dem is not None and '/particles/state' in dem and dem['/particles/state'].shape[0] > 0:
         st = dem['/particles/state'][-1]
         shape = dem['/particles/shape'][()]
@@ -100,9 +103,46 @@ def plot_snapshot(flume, dem, out):
         ax.add_collection(ec)
         ax.autoscale_view()
         t = dem['/particles/time'][-1] if t is None else t
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    ax.set_xlabel('x (m)')
+    ax.set_ylabel('y (m)')
+    return t
+
+
+def caisson_window(flume, dem):
+    """x range around the caisson: from the DEM bodies, else the flume's finest x band."""
+    if dem is not None and '/particles/state' in dem and dem['/particles/state'].shape[0] > 0:
+        body = dem['/particles/body'][()]
+        if (body >= 0).any():
+            x = dem['/particles/state'][-1][body >= 0, 0]
+            return x.min() - 1.2, x.max() + 1.2
+    if flume is not None:
+        dx = np.diff(flume['/grid/xf'][()])
+        fine = np.flatnonzero(dx <= dx.min() * 1.01)
+        xf = flume['/grid/xf'][()]
+        if len(fine) < len(dx):
+            return xf[fine[0]] - 0.5, xf[fine[-1] + 1] + 0.5
+    return None
+
+
+def plot_snapshot(flume, dem, out):
+    window = caisson_window(flume, dem)
+    whole = flume is not None and window is not None
+    fig, axes = plt.subplots(2 if whole else 1, 1, figsize=(11, 7 if whole else 4.5), squeeze=False)
+    if whole:
+        t = draw_state(axes[0, 0], flume, None)
+        axes[0, 0].set_title(f'the flume at t = {t:.3f} s (vertical scale stretched)')
+        axes[0, 0].axvspan(*window, color='orange', alpha=0.15, lw=0)
+        ax = axes[1, 0]
+    else:
+        ax = axes[0, 0]
+    t = draw_state(ax, flume, dem, window)
     ax.set_aspect('equal')
-    ax.set_xlabel('x (m)'); ax.set_ylabel('y (m)')
-    ax.set_title(f'snapshot at t = {t:.3f} s' if t is not None else 'snapshot')
+    if window is not None and flume is not None:
+        yf = flume['/grid/yf'][()]
+        ax.set_ylim(yf[0], yf[-1])
+    ax.set_title(f'around the caisson at t = {t:.3f} s' if t is not None else 'snapshot')
     save(fig, out)
 
 
