@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cosim/errors.hpp"
+#include "parallel.hpp"
 
 namespace flume {
 
@@ -18,6 +19,7 @@ const char* kExtraNames[kExtraCount] = {"max dt", "growth", "initial dt", "outpu
 }  // namespace
 
 Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.poisson_solver) {
+  set_thread_count(cfg_.numerics.threads);
   grid_ = make_grid(cfg_.grid);
   std::vector<Polygon> solids = cfg_.obstacles;
   if (!cfg_.bed_x.empty())

@@ -19,6 +19,15 @@ inline int thread_count() {
 #endif
 }
 
+/// OpenMP threads for this process's loops; 0 leaves the runtime's choice.
+inline void set_thread_count(int n) {
+#ifdef _OPENMP
+  if (n > 0) omp_set_num_threads(n);
+#else
+  (void)n;
+#endif
+}
+
 /// fn(j) for j in [0, n); parallel when `cells` is large and more than one thread is allowed.
 template <class Fn>
 inline void for_rows(int n, long cells, Fn&& fn) {

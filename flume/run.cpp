@@ -126,9 +126,6 @@ int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
   if (!c.has("flume")) c.fail("flume", "the case has no [flume] section: nothing for the flume to run");
   const Config cfg = config_from_case(c);
-#ifdef _OPENMP
-  if (cfg.numerics.threads > 0) omp_set_num_threads(cfg.numerics.threads);
-#endif
   auto log = [&](const std::string& m) { cosim::log_line(kProgram, o.quiet, m); };
 
   std::unique_ptr<Flume> made;

@@ -71,7 +71,9 @@ void declare_flume_keys(Schema& s) {
   s.real("flume.solver.tolerance", 1e-10, "-", Range::open(0.0, 1e-2),
          "Relative residual of the pressure solve; tight, or the water volume drifts.");
   s.integer("flume.solver.max_iterations", 500, "-", Range::closed(1, 100000), "Iterations before the run fails.");
-  s.integer("flume.solver.threads", 0, "-", Range::closed(0, 256), "OpenMP threads; 0: OMP_NUM_THREADS or all cores.");
+  s.integer("flume.solver.threads", 1, "-", Range::closed(0, 256),
+            "OpenMP threads; 0: OMP_NUM_THREADS or all cores. 1 by default: in a coupled run the DEM has the other "
+            "core, and threads that wait on a busy core cost more than they gain.");
 
   s.section("flume.output", "What the flume writes to flume.h5.", false);
   s.real("flume.output.fields_interval", 0.05, "s", Range::positive(),

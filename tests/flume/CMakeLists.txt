@@ -17,5 +17,12 @@ cosim_add_test(NAME flume_hydrostatic SOURCES test_hydrostatic.cpp LIBS flume_ca
 target_compile_definitions(flume_hydrostatic PRIVATE HYDROSTATIC_T_END=2.0)
 cosim_add_test(NAME flume_dambreak_fine SOURCES test_dambreak.cpp LIBS flume_case LABELS verification TIMEOUT 900)
 target_compile_definitions(flume_dambreak_fine PRIVATE DAMBREAK_FINE=1)
+cosim_add_test(NAME flume_dambreak_splash SOURCES test_dambreak.cpp LIBS flume_case LABELS stability TIMEOUT 900)
+target_compile_definitions(flume_dambreak_splash PRIVATE DAMBREAK_LONG=1)
 cosim_add_test(NAME flume_sloshing SOURCES test_sloshing.cpp LIBS flume_case LABELS verification TIMEOUT 900)
 target_compile_definitions(flume_sloshing PRIVATE SLOSHING_PERIODS=8.2)
+
+# Benchmark (not a timed test): the table of tests/flume/bench_dambreak.py, ctest -L bench -V.
+add_test(NAME flume_bench_dambreak COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_dambreak.py
+         --bin ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(flume_bench_dambreak PROPERTIES LABELS bench TIMEOUT 1800)

@@ -8,6 +8,7 @@
 // must stay to 1e-8 (relative) and F in [0, 1].
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "scenes.hpp"
@@ -49,6 +50,20 @@ TEST(DamBreak, A20AndA40WithinFivePercentFinerNoWorse) {
   // "no worse": within the digitising noise of the reference (0.5 percentage point)
   EXPECT_LE(s40.rms, s20.rms + 0.005);
 }
-#else
+#elif !defined(DAMBREAK_LONG)
 TEST(DamBreak, A10WithinFivePercent) { check(1); }
+#endif
+
+#ifdef DAMBREAK_LONG
+// After the surge hits the far wall it runs up, overturns and splashes back (t = 0.4 .. 1.5 s):
+// no NaN, no lost water, F bounded, through breaking and air entrainment.
+TEST(DamBreak, OverturningAndSplashingKeepWaterAndBounds) {
+  const test::DamBreakResult r = test::run_dambreak(2, 1.5);
+  std::printf("a/20 to t = 1.5 s: %ld steps, volume change %.2e, F in [%.3g, %.3g], largest clipped %.1e m^2\n",
+              r.steps, r.volume_change, r.F_min, r.F_max, r.max_clipped);
+  EXPECT_LT(std::abs(r.volume_change), 1e-8);
+  EXPECT_GE(r.F_min, 0.0);
+  EXPECT_LE(r.F_max, 1.0);
+  for (const FrontPoint& p : r.front) EXPECT_TRUE(std::isfinite(p.Z));
+}
 #endif

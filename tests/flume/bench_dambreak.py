@@ -1,0 +1,91 @@
+#!/usr/bin/python3
+"""Dam-break benchmark of the flume (cases/verification/dambreak.toml) at a/10, a/20, a/40.
+
+usage: bench_dambreak.py [--bin build/bin] [--n 10 20 40] [--threads 1 2] [--work DIR]
+env:   INTERFOAM_RUN=path/to/run_openfoam.sh  also times OpenFOAM's interFoam on the same tank,
+       cells and Courant number (the runner takes N = a/dx and writes dambreak_cost.csv to $RESULTS)
+
+Prints per run: cells, steps, wall and CPU seconds (user + sys of the whole process, output
+included), microseconds per cell-update (CPU s / (cells x steps); with 2 threads the wall-clock
+figure too), the share of wall time in the pressure solve, the front error against Martin & Moyce
+(RMS at the best shift, tools/flume_dambreak.py), and the load average when the run ended.
+"""
+import argparse
+import csv
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, '..', '..'))
+sys.path.insert(0, os.path.join(ROOT, 'tools'))
+import flume_dambreak as fd  # noqa: E402
+
+
+def timed(cmd, env=None):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.monotonic()
+    subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    wall = time.monotonic() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--bin', default=os.path.join(ROOT, 'build', 'bin'))
+    ap.add_argument('--n', type=int, nargs='+', default=[10, 20, 40])
+    ap.add_argument('--threads', type=int, nargs='+', default=[1, 2])
+    ap.add_argument('--work', default=None)
+    a = ap.parse_args()
+    work = a.work or tempfile.mkdtemp(prefix='flume_bench_')
+    mm = fd.rows(os.path.join(fd.DATA, 'martin_moyce_1952_n2_2.csv'))
+    ref = [(float(r['T']), float(r['Z'])) for r in mm if float(r['T']) >= 0.8 and float(r['Z']) <= 3.5]
+    case = os.path.join(ROOT, 'cases', 'verification', 'dambreak.toml')
+    print('| code | a/dx | threads | cells | steps | wall s | CPU s | us/cell-update (CPU) | us/cell-update (wall) '
+          '| pressure solve | front RMS at best shift | load avg |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|')
+    for n in a.n:
+        if n % 10:
+            sys.exit('N must be a multiple of 10 (the case is written at a/10 and refined)')
+        for th in a.threads:
+            out = os.path.join(work, 'flume_N%d_t%d.h5' % (n, th))
+            env = dict(os.environ, OMP_NUM_THREADS=str(th))
+            wall, cpu = timed([os.path.join(a.bin, 'flume'), 'run', case, '--quiet', '--out', out,
+                               '--set', 'flume.grid.refine=%d' % (n // 10), '--set', 'flume.solver.threads=%d' % th], env)
+            with h5py.File(out, 'r') as f:
+                d = f['/diagnostics']
+                steps, cells = int(d.attrs['steps']), int(d.attrs['cells'])
+                share = float(d.attrs['poisson_seconds_total']) / float(d.attrs['wall_seconds'])
+            T, Z, _ = fd.front_series(out)
+            err = min(fd.rms(T, Z, ref, s / 200.0) for s in range(0, 81))
+            cu = cells * steps
+            print('| flume | %d | %d | %d | %d | %.2f | %.2f | %.3f | %.3f | %.0f %% | %.2f %% | %.2f |'
+                  % (n, th, cells, steps, wall, cpu, 1e6 * cpu / cu, 1e6 * wall / cu, 100 * share, 100 * err,
+                     os.getloadavg()[0]), flush=True)
+    runner = os.environ.get('INTERFOAM_RUN')
+    if runner:
+        res = os.path.join(work, 'interfoam')
+        os.makedirs(res, exist_ok=True)
+        for n in a.n:
+            env = dict(os.environ, RESULTS=res, WORKDIR=os.path.join(work, 'of_cases'))
+            subprocess.run(['bash', runner, str(n)], check=True, env=env, stdout=subprocess.DEVNULL)
+            cost = list(csv.DictReader(open(os.path.join(res, 'dambreak_cost.csv'))))[-1]
+            fr = list(csv.DictReader(open(os.path.join(res, 'dambreak_front_openfoam_N%d.csv' % n))))
+            T = [float(r['T']) for r in fr]
+            Z = [float(r['Z_lead']) for r in fr]
+            err = min(fd.rms(T, Z, ref, s / 200.0) for s in range(0, 81))
+            cu = int(cost['cells']) * int(cost['steps'])
+            print('| interFoam | %d | 1 | %s | %s | %s | %s | %.3f | %.3f | | %.2f %% | %.2f |'
+                  % (n, cost['cells'], cost['steps'], cost['wall_s'], cost['cpu_s'], 1e6 * float(cost['cpu_s']) / cu,
+                     1e6 * float(cost['wall_s']) / cu, 100 * err, os.getloadavg()[0]), flush=True)
+    print('work folder: %s' % work)
+
+
+if __name__ == '__main__':
+    main()
