@@ -2,3 +2,5 @@ cosim_add_test(NAME test_case SOURCES test_case.cpp LIBS cosim_schema LABELS uni
 cosim_add_test(NAME test_h5 SOURCES test_h5.cpp LIBS cosim_shared LABELS unit)
 cosim_add_test(NAME test_cli SOURCES test_cli.cpp LIBS cosim_shared LABELS unit)
 add_dependencies(test_cli coupler)
+cosim_add_test(NAME test_supervision SOURCES test_supervision.cpp LIBS cosim_shared LABELS unit TIMEOUT 120)
+add_dependencies(test_supervision coupler flume dem)
