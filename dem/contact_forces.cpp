@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "law/dashpot.hpp"
 #include "law/divider.hpp"
@@ -41,12 +44,17 @@ struct Context {
   const PairLaws& laws;
   NeighborList& nl;
   double dt;
+  ThreadForces& scratch;
+  int threads;
   ContactStats stats;
 };
 
-/// Disc-disc: delta_n = R_i + R_j - |x_j - x_i| (eq. 9), n = (x_j - x_i)/|x_j - x_i|.
-void disc_disc(Context& c) {
-  Particles& p = c.p;
+/// Disc-disc pairs k in [begin, end): delta_n = R_i + R_j - |x_j - x_i| (eq. 9),
+/// n = (x_j - x_i)/|x_j - x_i|; forces and torques added to fx, fy, tq (the particles' own
+/// accumulators, or one thread's).
+void disc_disc_range(const Context& c, std::size_t begin, std::size_t end, double* __restrict fx,
+                     double* __restrict fy, double* __restrict tq, long& contacts, double& worst) {
+  const Particles& p = c.p;
   DiscPairs& L = c.nl.discs;
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -55,15 +63,9 @@ void disc_disc(Context& c) {
   const double* __restrict om = p.omega.data();
   const double* __restrict r = p.radius.data();
   const int* __restrict mat = p.material.data();
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict tq = p.torque.data();
   const int nm = c.laws.materials();
   const PairLaw* laws = c.laws.data();
-  long contacts = 0;
-  double worst = 0.0;
-  const std::size_t n = L.size();
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const int i = L.i[k], j = L.j[k];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
     const double rs = r[i] + r[j];
@@ -76,7 +78,7 @@ void disc_disc(Context& c) {
     const double nx = dx / d, ny = dy / d;
     const double delta = rs - d;
     const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-    const double v_n = dvx * nx + dvy * ny;                           // overlap rate
+    const double v_n = dvx * nx + dvy * ny;                                 // overlap rate
     const double v_s = -dvx * ny + dvy * nx + r[i] * om[i] + r[j] * om[j];  // eq. (12) per dt
     double f_n, f_s;
     if (!contact_law(laws[mat[i] * nm + mat[j]], delta, v_n, v_s, c.dt, L.e_s[k], f_n, f_s)) continue;
@@ -86,6 +88,44 @@ void disc_disc(Context& c) {
     fx[j] -= Fx, fy[j] -= Fy, tq[j] -= f_s * r[j];
     ++contacts;
     worst = std::max(worst, delta / (2.0 * std::min(r[i], r[j])));
+  }
+}
+
+/// Serial: straight into the particles' accumulators. With OpenMP: each thread takes a block of
+/// pairs and its own accumulators, summed afterwards (no atomics, deterministic for a given
+/// thread count).
+void disc_disc(Context& c) {
+  Particles& p = c.p;
+  const std::size_t n = c.nl.discs.size();
+  long contacts = 0;
+  double worst = 0.0;
+  if (c.threads <= 1 || n < 4096) {
+    disc_disc_range(c, 0, n, p.fx.data(), p.fy.data(), p.torque.data(), contacts, worst);
+  } else {
+    const std::size_t np = p.size();
+    const int T = c.threads;
+    c.scratch.resize(T, np);
+#pragma omp parallel num_threads(T) reduction(+ : contacts) reduction(max : worst)
+    {
+#ifdef _OPENMP
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+      const int t = 0, nt = 1;
+#endif
+      double* fx = c.scratch.fx[t].data();
+      double* fy = c.scratch.fy[t].data();
+      double* tq = c.scratch.torque[t].data();
+      std::fill_n(fx, np, 0.0), std::fill_n(fy, np, 0.0), std::fill_n(tq, np, 0.0);
+      disc_disc_range(c, n * t / nt, n * (t + 1) / nt, fx, fy, tq, contacts, worst);
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < np; ++i)
+        for (int u = 0; u < nt; ++u) {
+          p.fx[i] += c.scratch.fx[u][i];
+          p.fy[i] += c.scratch.fy[u][i];
+          p.torque[i] += c.scratch.torque[u][i];
+        }
+    }
   }
   c.stats.contacts += contacts;
   c.stats.max_overlap_ratio = std::max(c.stats.max_overlap_ratio, worst);
@@ -135,9 +175,14 @@ constexpr ListKernel kKernels[kShapeKinds][kShapeKinds] = {
 
 }  // namespace
 
+void ThreadForces::resize(int threads, std::size_t n) {
+  fx.resize(static_cast<std::size_t>(threads)), fy.resize(fx.size()), torque.resize(fx.size());
+  for (std::size_t t = 0; t < fx.size(); ++t) fx[t].resize(n), fy[t].resize(n), torque[t].resize(n);
+}
+
 ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws,
-                            NeighborList& nl, double dt) {
-  Context c{p, walls, laws, nl, dt, {}};
+                            NeighborList& nl, double dt, ThreadForces& scratch, int threads) {
+  Context c{p, walls, laws, nl, dt, scratch, threads, {}};
   for (int a = 0; a < kShapeKinds; ++a)
     for (int b = 0; b < kShapeKinds; ++b)
       if (kKernels[a][b]) kKernels[a][b](c);

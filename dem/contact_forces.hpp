@@ -16,9 +16,17 @@ struct ContactStats {
   double max_overlap_ratio = 0.0;  // largest delta_n / (smaller diameter of the pair)
 };
 
+/// Per-thread force accumulators for the OpenMP contact loop (one array per disc and thread,
+/// allocated once per size; not per contact).
+struct ThreadForces {
+  std::vector<std::vector<double>> fx, fy, torque;
+  void resize(int threads, std::size_t n);
+};
+
 /// Add the contact forces of this step to p.fx, p.fy, p.torque (which the caller zeroed).
-/// The tangential spring histories in `nl` advance by one step of length dt.
+/// The tangential spring histories in `nl` advance by one step of length dt. With threads > 1
+/// the disc-disc loop runs on OpenMP threads (lists shorter than 4096 pairs stay serial).
 ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws,
-                            NeighborList& nl, double dt);
+                            NeighborList& nl, double dt, ThreadForces& scratch, int threads = 1);
 
 }  // namespace dem

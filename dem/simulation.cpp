@@ -40,7 +40,8 @@ void Simulation::clear_forces() {
 }
 
 void Simulation::contact_phase() {
-  stats_ = contact_forces(scene_.particles, scene_.walls, scene_.laws, neighbors_, scene_.settings.dt);
+  stats_ = contact_forces(scene_.particles, scene_.walls, scene_.laws, neighbors_, scene_.settings.dt,
+                          thread_forces_, scene_.settings.threads);
 }
 
 void Simulation::external_forces() {

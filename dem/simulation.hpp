@@ -45,6 +45,7 @@ class Simulation {
   Scene scene_;
   NeighborList neighbors_;
   ContactStats stats_;
+  ThreadForces thread_forces_;
   double skin_ = 0;
   double t_ = 0;
   long steps_ = 0;

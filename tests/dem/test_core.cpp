@@ -133,5 +133,30 @@ TEST(Stability, ReportUsesLightestMoverAndTangentialMode) {
   EXPECT_DOUBLE_EQ(r.dt_crit, std::min({dd.dt_n, dd.dt_s, r.pairs[1].dt_n, r.pairs[1].dt_s}));
 }
 
+TEST(ContactForces, ThreadedLoopMatchesSerial) {
+  // A dense lattice (spacing 0.025 m, d in 0.02-0.03 m: many discs overlap at once); the OpenMP
+  // loop sums the same forces in another order, so the states agree to round-off.
+  auto build = [](int threads) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> dia(0.02, 0.03);
+    Scene s = two_material_scene(stiffened(table1_rubble_rubble(), 100), 2e-5, 0, -9.81);
+    s.settings.threads = threads;
+    for (int k = 0; k < 6000; ++k) s.add_disc(0.025 * (k % 100 + 1), 0.025 * (k / 100 + 1), dia(rng), 0);
+    s.add_wall(0, 0, 3, 0, 1);
+    Simulation sim(std::move(s));
+    sim.advance(300);
+    return sim;
+  };
+  const Simulation serial = build(1), threaded = build(2);
+  ASSERT_GT(serial.neighbors().discs.size(), 4096u);  // the threaded path really ran
+  EXPECT_EQ(serial.contacts().contacts, threaded.contacts().contacts);
+  double worst = 0;
+  for (std::size_t i = 0; i < serial.particles().size(); ++i)
+    worst = std::max(worst, std::abs(serial.particles().x[i] - threaded.particles().x[i]) +
+                                std::abs(serial.particles().y[i] - threaded.particles().y[i]));
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(serial.kinetic_energy(), threaded.kinetic_energy(), 1e-9 * serial.kinetic_energy());
+}
+
 }  // namespace
 }  // namespace dem
