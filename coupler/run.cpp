@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -32,6 +33,7 @@ int run_case(const cosim::RunOptions& o) {
                   "forces) side by side, uncoupled");
 
   const std::string bin = own_bin_dir();
+  setenv("COSIM_PROGRESS", "plain", 1);  // two solvers, one terminal: plain log lines from each
   auto args_for = [&](const std::string& out) {
     std::vector<std::string> a{"run", o.case_file, "--out", out};
     for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cosim/case.hpp"
@@ -106,7 +107,8 @@ Progress::Progress(std::string label, double t_end, bool quiet, double log_every
     : label_(std::move(label)),
       t_end_(t_end),
       quiet_(quiet),
-      tty_(isatty(STDERR_FILENO) != 0),
+      // Under the coupler two solvers share one terminal: it asks them for plain lines.
+      tty_(isatty(STDERR_FILENO) != 0 && std::string(std::getenv("COSIM_PROGRESS") ? std::getenv("COSIM_PROGRESS") : "") != "plain"),
       log_every_(log_every_s),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
