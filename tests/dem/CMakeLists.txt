@@ -15,3 +15,6 @@ add_dependencies(test_dem_cases dem)
 # packing case at 1,000 / 10,000 / 50,000 discs.
 add_test(NAME bench_dem_packing COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_packing.sh ${CMAKE_BINARY_DIR}/bin/dem)
 set_tests_properties(bench_dem_packing PROPERTIES LABELS bench TIMEOUT 1800)
+
+# The case file -> Scene mapping (needs the case loader).
+cosim_add_test(NAME test_dem_case_scene SOURCES test_case_scene.cpp LIBS dem_run LABELS unit TIMEOUT 60)
