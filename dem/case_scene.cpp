@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cosim/errors.hpp"
+#include "cosim/h5.hpp"
 #include "scenes.hpp"
 
 namespace dem {
@@ -66,11 +67,50 @@ void read_pairs(const cosim::Case& c, Scene& s, const std::vector<std::string>& 
   }
 }
 
+void read_single_discs(const cosim::Case& c, Scene& s);
+
+/// The free and fixed discs (not body members) of the last /particles snapshot of a dem.h5, with
+/// their materials (by name) and, when the file has them, /restart velocities and flags.
+void read_dem_h5(const cosim::Case& c, const std::string& file, Scene& s) {
+  namespace h5 = cosim::h5;
+  std::vector<std::uint64_t> shape_dims, state_dims;
+  const std::vector<double> shape = h5::read(file, "/particles/shape", &shape_dims);
+  const std::vector<double> state = h5::read(file, "/particles/state", &state_dims);
+  const std::vector<double> body = h5::read(file, "/particles/body", nullptr);
+  const std::vector<double> mat = h5::read(file, "/particles/material", nullptr);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(h5::read_attribute(file, "/particles", "materials"));
+    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+  }
+  if (state_dims.size() != 3 || state_dims[0] == 0 || state_dims[1] != shape_dims[0])
+    c.fail("dem.particles.file", file + ": /particles/state is not (ns, N, 3) with N = /particles/shape rows");
+  const std::size_t n = shape_dims[0], last = (state_dims[0] - 1) * n * 3;
+  const bool restart = h5::exists(file, "/restart/velocity");
+  const std::vector<double> vel = restart ? h5::read(file, "/restart/velocity", nullptr) : std::vector<double>{};
+  const std::vector<double> flags = restart ? h5::read(file, "/restart/flags", nullptr) : std::vector<double>{};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (body[i] >= 0) continue;  // bodies come from [[dem.body]]
+    const std::string& name = names.at(static_cast<std::size_t>(mat[i]));
+    const int m = s.material_index(name);
+    if (m < 0) c.fail("dem.particles.file", file + ": material '" + name + "' is not defined in [[dem.material]]");
+    const auto fl = restart ? static_cast<std::uint8_t>(flags[i]) : std::uint8_t{0};
+    const std::size_t k = s.add_disc(state[last + 3 * i], state[last + 3 * i + 1], 2 * shape[3 * i], m, fl);
+    s.particles.theta[k] = state[last + 3 * i + 2];
+    if (restart && !(fl & kFixed)) {
+      s.particles.vx[k] = vel[3 * i], s.particles.vy[k] = vel[3 * i + 1];
+      if (!(fl & kLockRotation)) s.particles.omega[k] = vel[3 * i + 2];
+    }
+  }
+}
+
 void read_discs(const cosim::Case& c, Scene& s) {
   if (c.has("dem.particles")) {
     const std::string file = c.resolve_path(c.text("dem.particles.file"));
-    if (file.size() > 3 && file.substr(file.size() - 3) == ".h5")
-      c.fail("dem.particles.file", "starting from a dem.h5 comes with mound packing (not built yet); give a CSV");
+    if (file.size() > 3 && file.substr(file.size() - 3) == ".h5") {
+      read_dem_h5(c, file, s);
+      return read_single_discs(c, s);
+    }
     const int mat = material_of(c, s, "dem.particles.material");
     std::vector<DiscRow> rows;
     try {
@@ -80,6 +120,10 @@ void read_discs(const cosim::Case& c, Scene& s) {
     }
     for (const DiscRow& r : rows) s.add_disc(r.x, r.y, r.d, mat);
   }
+  read_single_discs(c, s);
+}
+
+void read_single_discs(const cosim::Case& c, Scene& s) {
   for (std::size_t k = 0; k < c.count("dem.disc"); ++k) {
     const cosim::Case d = c.item("dem.disc", k);
     const std::size_t i = s.add_disc(d.real("x"), d.real("y"), d.real("diameter"), material_of(d, s, "material"),

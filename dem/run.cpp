@@ -109,8 +109,36 @@ class Output {
 
   void flush_if_due() { file_.maybe_flush(); }
 
-  /// Flush and write the XDMF sidecar next to the file (dem.h5 -> dem.xmf).
+  /// What a restart needs, for the last state: /restart/time, velocity (N, 3) vx, vy, omega
+  /// (half-step), flags (N: 1 fixed, 2 rotation locked), bodies (nb, 6) x, y, theta, vx, vy,
+  /// omega, and the tangential springs of the contact lists: contacts (nc, 3) i, j, e_s and
+  /// wall_contacts (nw, 3) i, wall segment, e_s.
+  void restart_state() {
+    const Particles& p = sim_.particles();
+    std::vector<double> v(3 * n_);
+    std::vector<std::int64_t> flags(n_);
+    for (std::size_t i = 0; i < n_; ++i) v[3 * i] = p.vx[i], v[3 * i + 1] = p.vy[i], v[3 * i + 2] = p.omega[i], flags[i] = p.flags[i];
+    const double t = sim_.time();
+    file_.write("/restart/time", std::span<const double>(&t, 1), {}, "s");
+    file_.write("/restart/velocity", v, {n_, 3}, "m/s, m/s, rad/s");
+    file_.write("/restart/flags", flags);
+    const Bodies& b = sim_.bodies();
+    std::vector<double> bs;
+    for (std::size_t k = 0; k < b.size(); ++k) bs.insert(bs.end(), {b.x[k], b.y[k], b.theta[k], b.vx[k], b.vy[k], b.omega[k]});
+    file_.write("/restart/bodies", bs, {b.size(), 6});
+    auto springs = [&](const std::string& name, const auto& list, const std::vector<int>& other) {
+      std::vector<double> rows;
+      for (std::size_t k = 0; k < list.size(); ++k)
+        if (list.e_s[k] != 0.0) rows.insert(rows.end(), {double(list.i[k]), double(other[k]), list.e_s[k]});
+      file_.write(name, rows, {rows.size() / 3, 3});
+    };
+    springs("/restart/contacts", sim_.neighbors().discs, sim_.neighbors().discs.j);
+    springs("/restart/wall_contacts", sim_.neighbors().walls, sim_.neighbors().walls.w);
+  }
+
+  /// Write the restart state, flush, and write the XDMF sidecar (dem.h5 -> dem.xmf).
   void close() {
+    restart_state();
     file_.flush();
     std::filesystem::path xmf(file_.path());
     xmf.replace_extension(".xmf");

@@ -121,8 +121,9 @@ void declare_dem_keys(Schema& s) {
 
   s.section("dem.particles", "Discs from a file.");
   s.text("dem.particles.file", std::nullopt,
-         "CSV with the header id,x,y,d (m; '#' comments), relative to the case file.");
-  s.text("dem.particles.material", "rubble", "Material of the discs of the file.");
+         "CSV with the header id,x,y,d (m; '#' comments), or a dem.h5 (its last /particles snapshot, free "
+         "and fixed discs with their materials and, from /restart, velocities and flags), relative to the case file.");
+  s.text("dem.particles.material", "rubble", "Material of the discs of a CSV file.");
 
   s.table_array("dem.disc", "A single disc.");
   s.real("dem.disc[].x", std::nullopt, "m", Range::any(), "Centre x.");

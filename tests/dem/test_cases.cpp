@@ -12,10 +12,20 @@
 #include <sstream>
 #include <string>
 
+#include "cosim/h5.hpp"
+
 namespace {
 
 const std::string kSrc = COSIM_SOURCE_DIR, kBin = COSIM_BIN_DIR, kLayout = DEM_LAYOUT_CHECK;
 const std::string kOut = std::filesystem::temp_directory_path() / ("dem_cases_" + std::to_string(getpid()));
+
+/// Remove the outputs when every test passed (kept for inspection otherwise).
+struct CleanUp : ::testing::Environment {
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(kOut);
+  }
+};
+const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
 
 struct Result {
   int code;
@@ -91,6 +101,30 @@ TEST(DemCases, SlidingBlockConvergesAsTheSpringsStiffen) {
   EXPECT_EQ(sh(kSrc + "/tools/dem_sliding.py --check --tol 0.01 " + kOut + "/slide_soft/dem.h5").code, 1);
   run_and_check("sliding_block.toml", "slide_hard/dem.h5", "dem_sliding.py", "--set 'dem.pair[0].stiffen=1e4'",
                 "--check --tol 0.001");
+}
+
+TEST(DemCases, RestartFromDemH5ContinuesTheRun) {
+  // 0.15 s in one run, or 0.03 s (disc 0 mid-impact) then 0.12 s from that run's dem.h5: the
+  // same final state (positions, half-step velocities and flags are restored; these impacts are
+  // head-on, so no tangential spring is lost).
+  ASSERT_EQ(sh(dem_run("restitution.toml", "whole/dem.h5")).code, 0);
+  ASSERT_EQ(sh(dem_run("restitution.toml", "first/dem.h5", "--set run.end_time=0.03")).code, 0);
+  std::ifstream in(kSrc + "/cases/verification/restitution.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string c = text.str();
+  c = c.substr(0, c.find("# disc 0:"));  // materials, pairs, wall; no discs
+  c += "[dem.particles]\nfile = \"" + kOut + "/first/dem.h5\"\n";
+  c.replace(c.find("end_time = 0.15"), 15, "end_time = 0.12");
+  std::ofstream(kOut + "/second.toml") << c;
+  const Result r = sh(kBin + "/dem run " + kOut + "/second.toml --quiet --out " + kOut + "/second/dem.h5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::uint64_t> a_dims, b_dims;
+  const auto a = cosim::h5::read(kOut + "/whole/dem.h5", "/particles/state", &a_dims);
+  const auto b = cosim::h5::read(kOut + "/second/dem.h5", "/particles/state", &b_dims);
+  ASSERT_EQ(a_dims[1], b_dims[1]);
+  const std::size_t n = 3 * a_dims[1], la = a.size() - n, lb = b.size() - n;
+  for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(a[la + k], b[lb + k], 1e-9) << k;
 }
 
 TEST(DemCases, TimeStepAboveTheLimitIsRefusedOrLimited) {
