@@ -203,11 +203,18 @@ Series::Series(File* file, std::string group, std::vector<Column> columns)
                     const std::string& unit) {
     std::size_t row = 1;
     for (auto s : row_shape) row *= s;
-    std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 32768 / std::max<std::size_t>(row, 1))};
+    std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 4096 / std::max<std::size_t>(row, 1))};
     for (auto s : row_shape) dims.push_back(s), maxdims.push_back(s), chunk.push_back(std::max<hsize_t>(s, 1));
     hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+    // Field snapshots and particle states are large and compress well (F is mostly 0 or 1):
+    // byte shuffle + deflate level 1, a few ms per snapshot. Chunks are written only at flush,
+    // whole, so compression does not weaken the crash safety above.
+    if (row >= 4096 && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+      H5Pset_shuffle(dcpl);
+      H5Pset_deflate(dcpl, 1);
+    }
     if (H5Lexists(g, name.c_str(), H5P_DEFAULT) > 0)
       h5fail(fmt::format("{}/{} written twice", group_, name));
     hid_t ds = check(H5Dcreate2(g, name.c_str(), file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
