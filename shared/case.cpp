@@ -379,7 +379,7 @@ struct Loader {
   std::string where_of(const Value& v) const {
     const auto& loc = v.location();
     if (loc.file_name().rfind("--set", 0) == 0) return loc.file_name();
-    return fmt::format("{}:{}", file, loc.line());
+    return fmt::format("{}:{}", loc.file_name(), loc.line());
   }
 
   [[noreturn]] void fail(const std::string& where, const std::string& message) const {
@@ -601,11 +601,9 @@ void apply_override(Value& root, const std::string& arg) {
   }
 }
 
-Case load_from_stream(std::istream& is, const std::string& text, const std::string& name,
-                      const std::vector<std::string>& overrides, const Schema& schema) {
-  Value root;
+Value parse_toml(std::istream& is, const std::string& name) {
   try {
-    root = toml::parse(is, name);
+    return toml::parse(is, name);
   } catch (const toml::syntax_error& e) {
     std::string what = e.what();
     std::string first = what.substr(0, what.find('\n'));
@@ -613,16 +611,57 @@ Case load_from_stream(std::istream& is, const std::string& text, const std::stri
     throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}\n{}", name, e.location().line(),
                                  e.location().column(), first, what));
   }
+}
+
+/// Tables merge key by key; anything else (numbers, arrays, arrays of tables) is replaced whole.
+void merge_into(Value& base, const Value& over) {
+  for (const auto& [k, v] : over.as_table()) {
+    auto& t = base.as_table();
+    auto it = t.find(k);
+    if (it != t.end() && it->second.is_table() && v.is_table())
+      merge_into(it->second, v);
+    else
+      t[k] = v;
+  }
+}
+
+/// A case may start from another: `base = "takayama2004.toml"` (relative to the case file) at the
+/// top; its own keys then override the base's. Returns the merged tree and the files it read.
+Value parse_with_base(std::istream& is, const std::string& name, std::vector<std::string>& chain) {
+  Value root = parse_toml(is, name);
+  chain.push_back(name);
+  if (!root.is_table() || !root.contains("base")) return root;
+  const Value& b = root.at("base");
+  const std::string where = fmt::format("{}:{}", name, b.location().line());
+  if (!b.is_string()) throw InputError(where + ": base: expected a string, the case file to start from");
+  std::filesystem::path dir = std::filesystem::path(name).parent_path();
+  std::string path = (dir / b.as_string().str).string();
+  if (chain.size() > 8) throw InputError(where + ": base: more than 8 files deep (a cycle?)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: base = \"{}\": cannot open {}", where, b.as_string().str, path));
+  Value merged = parse_with_base(in, path, chain);
+  root.as_table().erase("base");
+  merge_into(merged, root);
+  return merged;
+}
+
+Case load_from_stream(std::istream& is, const std::string& text, const std::string& name,
+                      const std::vector<std::string>& overrides, const Schema& schema) {
+  std::vector<std::string> chain;
+  Value root = parse_with_base(is, name, chain);
   for (const auto& o : overrides) apply_override(root, o);
 
   auto shared = std::make_shared<Case::Shared>();
   shared->file = name;
   shared->dir = std::filesystem::path(name).parent_path().string();
-  if (overrides.empty()) {
+  if (overrides.empty() && chain.size() == 1) {
     shared->text = text;
   } else {
+    // The stored text must stand alone: the merged tree, written out.
     std::ostringstream os;
-    os << "# " << name << " with overrides:";
+    os << "# " << name;
+    for (std::size_t i = 1; i < chain.size(); ++i) os << (i == 1 ? " on top of " : ", on top of ") << chain[i];
+    if (!overrides.empty()) os << ", with overrides:";
     for (const auto& o : overrides) os << " --set " << o;
     os << "\n";
     write_table(os, root.as_table(), "", false);

@@ -2,6 +2,9 @@
 // allowed range); --set overrides are type-checked as if written in the file.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "cosim/case.hpp"
 #include "cosim/errors.hpp"
 
@@ -205,4 +208,41 @@ TEST(Schema, FullSchemaDescribesEveryKey) {
   EXPECT_NE(s.find_key("coupling.mode"), nullptr);
   EXPECT_NE(s.find_key("coupling.scheme"), nullptr);
   EXPECT_NE(s.find_key("coupling.max_window"), nullptr);
+}
+
+TEST(CaseFile, StartsFromABaseCase) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "cosim_test_base";
+  fs::create_directories(dir);
+  std::ofstream(dir / "base.toml") << kGood;
+  std::ofstream(dir / "derived.toml") << "base = \"base.toml\"\n[flume.grid]\nrefine = 3\n\n[[flume.probe]]\nx = 9.0\n";
+  Case c = cosim::load_case((dir / "derived.toml").string(), {}, test_schema());
+  EXPECT_EQ(c.integer("flume.grid.refine"), 3);          // the derived file's value
+  EXPECT_EQ(c.table("flume.grid.x").size(), 2u);         // the base's, kept beside it in the table
+  EXPECT_DOUBLE_EQ(c.real("run.end_time"), 40.0);        // from the base
+  ASSERT_EQ(c.count("flume.probe"), 1u);                 // an array of tables is replaced whole
+  EXPECT_DOUBLE_EQ(c.item("flume.probe", 0).real("x"), 9.0);
+  EXPECT_EQ(c.where("run.end_time"), (dir / "base.toml").string() + ":3");
+  EXPECT_EQ(c.where("flume.grid.refine"), (dir / "derived.toml").string() + ":3");
+  // The stored text stands alone: it loads without the base file.
+  Case again = cosim::load_case_text(c.text_after_overrides(), "again.toml", {}, test_schema());
+  EXPECT_EQ(again.integer("flume.grid.refine"), 3);
+  EXPECT_DOUBLE_EQ(again.real("run.end_time"), 40.0);
+  // A bad value in the base is reported in the base, a missing base by the derived file's line.
+  std::ofstream(dir / "bad_base.toml") << "[run]\nend_time = -1.0\n";
+  std::ofstream(dir / "on_bad.toml") << "base = \"bad_base.toml\"\n";
+  try {
+    cosim::load_case((dir / "on_bad.toml").string(), {}, test_schema());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_base.toml:2: run.end_time = -1.0"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "on_none.toml") << "\nbase = \"nothing.toml\"\n";
+  try {
+    cosim::load_case((dir / "on_none.toml").string(), {}, test_schema());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("on_none.toml:2: base = \"nothing.toml\": cannot open"), std::string::npos)
+        << e.what();
+  }
 }
