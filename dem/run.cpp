@@ -43,7 +43,7 @@ void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
   if (rep.limiting < 0) return;
   const double dt = s.settings.dt, allowed = cs.dt_safety * rep.dt_crit;
   const std::string which = rep.pairs[static_cast<std::size_t>(rep.limiting)].label;
-  log(fmt::format("critical dt {:.4g} s ({}), dem.dt {:.4g} s = {:.3f} of it (allowed {:.3g} = dem.dt_safety)", rep.dt_crit,
+  log(fmt::format("critical dt {:.4g} s ({}), dem.dt {:.4g} s = {:.3f} of it (dem.dt_safety {:.3g})", rep.dt_crit,
                   which, dt, dt / rep.dt_crit, cs.dt_safety));
   if (dt <= allowed) return;
   if (cs.dt_policy == "refuse")
@@ -51,7 +51,7 @@ void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
                                  "(set dem.dt_policy = \"limit\" to use that)",
                                  cs.dt_safety, rep.dt_crit, which, allowed));
   s.settings.dt = allowed;
-  log(fmt::format("dem.dt limited to {:.4g} s", allowed));
+  cosim::log_line(kProgram, false, fmt::format("warning: dem.dt limited to {:.4g} s (dem.dt_policy = \"limit\")", allowed));
 }
 
 /// dem.h5 as DESIGN.md section 4: /caisson, /particles, /diagnostics.
@@ -189,7 +189,7 @@ int run_case(const cosim::RunOptions& o) {
       if (ov > worst) worst = ov, worst_time = sim.time();
       if (ov > warn_at && !warned) {
         warned = true;
-        cosim::log_line(kProgram, o.quiet,
+        cosim::log_line(kProgram, false,  // a warning is printed even with --quiet
                         fmt::format("warning: overlap {:.1f} % of the smaller diameter at t = {:.4g} s (above "
                                     "dem.overlap_warning = {:.0f} %): the contact springs are soft for this load",
                                     100 * ov, sim.time(), 100 * warn_at));
@@ -209,7 +209,7 @@ int run_case(const cosim::RunOptions& o) {
   }
   out.close();
   progress.finish(sim.time(), fmt::format("{} steps, {} neighbour builds", sim.steps(), sim.neighbors().builds()));
-  cosim::log_line(kProgram, o.quiet,
+  cosim::log_line(kProgram, o.quiet && worst <= warn_at,
                   fmt::format("largest overlap {:.2f} % of the smaller diameter (t = {:.4g} s){}", 100 * worst,
                               worst_time, worst > warn_at ? ": above dem.overlap_warning" : ""));
   return cosim::kExitOk;

@@ -66,6 +66,10 @@ std::string run_and_check(const std::string& c, const std::string& out, const st
 TEST(DemCases, RestitutionPaperDivider) {
   const std::string report = run_and_check("restitution.toml", "rest/dem.h5", "dem_restitution.py");
   EXPECT_NE(report.find("divider paper"), std::string::npos);
+  // Table 1's soft springs: the peak overlap (17 % of the diameter) is reported, even with --quiet
+  const Result run = sh(dem_run("restitution.toml", "rest/dem.h5"));
+  EXPECT_NE(run.output.find("warning: overlap"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("largest overlap 17."), std::string::npos) << run.output;
   EXPECT_TRUE(std::filesystem::exists(kOut + "/rest/dem.xmf"));
   check_layout("rest/dem.h5");
 }
@@ -136,6 +140,7 @@ TEST(DemCases, TimeStepAboveTheLimitIsRefusedOrLimited) {
   EXPECT_NE(r.output.find("0.001884"), std::string::npos) << r.output;  // the allowed step
   r = sh(dem_run("restitution.toml", "limited.h5", "--set dem.dt=0.005 --set dem.dt_policy=limit --set run.end_time=0.05"));
   EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("dem.dt limited to 0.001884"), std::string::npos) << r.output;
 }
 
 TEST(DemCases, BadInputNamesTheKey) {
