@@ -89,8 +89,10 @@ void read_dem_h5(const cosim::Case& c, const std::string& file, Scene& s) {
   const bool restart = h5::exists(file, "/restart/velocity");
   const std::vector<double> vel = restart ? h5::read(file, "/restart/velocity", nullptr) : std::vector<double>{};
   const std::vector<double> flags = restart ? h5::read(file, "/restart/flags", nullptr) : std::vector<double>{};
+  std::vector<long> index(n, -1);  // file index -> index in the scene
   for (std::size_t i = 0; i < n; ++i) {
     if (body[i] >= 0) continue;  // bodies come from [[dem.body]]
+    index[i] = static_cast<long>(s.particles.size());
     const std::string& name = names.at(static_cast<std::size_t>(mat[i]));
     const int m = s.material_index(name);
     if (m < 0) c.fail("dem.particles.file", file + ": material '" + name + "' is not defined in [[dem.material]]");
@@ -102,14 +104,38 @@ void read_dem_h5(const cosim::Case& c, const std::string& file, Scene& s) {
       if (!(fl & kLockRotation)) s.particles.omega[k] = vel[3 * i + 2];
     }
   }
+  // Tangential springs between these discs, and against walls that the case defines at the same
+  // coordinates; those with body members restart at zero.
+  if (!h5::exists(file, "/restart/contacts")) return;
+  const std::vector<double> springs = h5::read(file, "/restart/contacts", nullptr);
+  for (std::size_t r = 0; r + 2 < springs.size(); r += 3) {
+    const auto i = static_cast<std::size_t>(springs[r]), j = static_cast<std::size_t>(springs[r + 1]);
+    if (i < n && j < n && index[i] >= 0 && index[j] >= 0)
+      s.springs.push_back({static_cast<int>(index[i]), static_cast<int>(index[j]), springs[r + 2]});
+  }
+  const std::vector<double> walls = h5::read(file, "/restart/walls", nullptr);
+  std::vector<int> wall_index(walls.size() / 4, -1);
+  for (std::size_t w = 0; w < wall_index.size(); ++w)
+    for (std::size_t v = 0; v < s.walls.size(); ++v) {
+      const Segment& g = s.walls[v];
+      if (g.x0 == walls[4 * w] && g.y0 == walls[4 * w + 1] && g.x1 == walls[4 * w + 2] && g.y1 == walls[4 * w + 3])
+        wall_index[w] = static_cast<int>(v);
+    }
+  const std::vector<double> ws = h5::read(file, "/restart/wall_contacts", nullptr);
+  for (std::size_t r = 0; r + 2 < ws.size(); r += 3) {
+    const auto i = static_cast<std::size_t>(ws[r]), w = static_cast<std::size_t>(ws[r + 1]);
+    if (i < n && index[i] >= 0 && w < wall_index.size() && wall_index[w] >= 0)
+      s.wall_springs.push_back({static_cast<int>(index[i]), wall_index[w], ws[r + 2]});
+  }
 }
 
 void read_discs(const cosim::Case& c, Scene& s) {
   if (c.has("dem.particles")) {
     const std::string file = c.resolve_path(c.text("dem.particles.file"));
     if (file.size() > 3 && file.substr(file.size() - 3) == ".h5") {
-      read_dem_h5(c, file, s);
-      return read_single_discs(c, s);
+      read_dem_h5(c, file, s);  // after read_walls: wall springs are matched by coordinates
+      read_single_discs(c, s);
+      return;
     }
     const int mat = material_of(c, s, "dem.particles.material");
     std::vector<DiscRow> rows;
@@ -260,8 +286,8 @@ CaseScene scene_from_case(const cosim::Case& c) {
   std::vector<std::string> kinds;
   read_materials(c, s, kinds);
   read_pairs(c, s, kinds);
-  read_discs(c, s);
   read_walls(c, s);
+  read_discs(c, s);
   for (std::size_t k = 0; k < c.count("dem.body"); ++k) {
     const cosim::Case b = c.item("dem.body", k);
     const int id = read_body(b, s);

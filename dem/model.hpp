@@ -104,6 +104,13 @@ struct Scene {
   Particles particles;
   Bodies bodies;
   std::vector<Segment> walls;
+  /// Tangential springs to start from (a restart): disc-disc (i < j) and disc-wall (j = wall
+  /// segment), e_s in N.
+  struct Spring {
+    int i, j;
+    double e_s;
+  };
+  std::vector<Spring> springs, wall_springs;
 
   int material_index(const std::string& name) const;  // -1 if unknown
   /// Add a material and return its index (laws grow; set them after adding every material).

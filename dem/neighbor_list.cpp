@@ -31,6 +31,25 @@ void carry_history(const List& old, List& now, const std::vector<int>& old_b, co
 
 }  // namespace
 
+namespace {
+/// Fill a pair list from unsorted (i, other, e_s) rows, sorted by (i, other) as build() keeps it.
+template <class List>
+void fill_sorted(List& list, std::vector<int>& other, const std::vector<int>& i, const std::vector<int>& o,
+                 const std::vector<double>& e_s) {
+  std::vector<std::size_t> order(i.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return i[a] < i[b] || (i[a] == i[b] && o[a] < o[b]); });
+  list.i.clear(), other.clear(), list.e_s.clear();
+  for (std::size_t k : order) list.i.push_back(i[k]), other.push_back(o[k]), list.e_s.push_back(e_s[k]);
+}
+}  // namespace
+
+void NeighborList::seed(const std::vector<int>& i, const std::vector<int>& j, const std::vector<double>& e_s,
+                        const std::vector<int>& wi, const std::vector<int>& w, const std::vector<double>& we_s) {
+  fill_sorted(discs, discs.j, i, j, e_s);
+  fill_sorted(walls, walls.w, wi, w, we_s);
+}
+
 bool NeighborList::needs_rebuild(const Particles& p) const {
   const std::size_t n = p.size();
   if (builds_ == 0 || x_ref_.size() != n) return true;

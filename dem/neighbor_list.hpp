@@ -31,6 +31,10 @@ class NeighborList {
  public:
   /// Build (or rebuild) from the current positions; history of pairs that persist is kept.
   void build(const Particles& p, const std::vector<Segment>& walls, double skin);
+  /// Contact history to start from (a restart): given before the first build, kept by it for
+  /// the pairs it finds. Pairs with i < j.
+  void seed(const std::vector<int>& i, const std::vector<int>& j, const std::vector<double>& e_s,
+            const std::vector<int>& wi, const std::vector<int>& w, const std::vector<double>& we_s);
   /// True when some disc moved more than skin/2 since the last build (or nothing was built).
   bool needs_rebuild(const Particles& p) const;
 

@@ -133,6 +133,9 @@ class Output {
       file_.write(name, rows, {rows.size() / 3, 3});
     };
     springs("/restart/contacts", sim_.neighbors().discs, sim_.neighbors().discs.j);
+    std::vector<double> walls;
+    for (const Segment& g : sim_.scene().walls) walls.insert(walls.end(), {g.x0, g.y0, g.x1, g.y1});
+    file_.write("/restart/walls", walls, {sim_.scene().walls.size(), 4}, "m");
     springs("/restart/wall_contacts", sim_.neighbors().walls, sim_.neighbors().walls.w);
   }
 

@@ -122,7 +122,8 @@ void declare_dem_keys(Schema& s) {
   s.section("dem.particles", "Discs from a file.");
   s.text("dem.particles.file", std::nullopt,
          "CSV with the header id,x,y,d (m; '#' comments), or a dem.h5 (its last /particles snapshot, free "
-         "and fixed discs with their materials and, from /restart, velocities and flags), relative to the case file.");
+         "and fixed discs with their materials and, from /restart, velocities, flags and tangential springs), "
+         "relative to the case file.");
   s.text("dem.particles.material", "rubble", "Material of the discs of a CSV file.");
 
   s.table_array("dem.disc", "A single disc.");

@@ -12,6 +12,13 @@ Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
   double r_max = 0;
   for (double r : scene_.particles.radius) r_max = std::max(r_max, r);
   skin_ = scene_.settings.skin > 0 ? scene_.settings.skin : 0.2 * r_max;
+  if (!scene_.springs.empty() || !scene_.wall_springs.empty()) {
+    std::vector<int> i, j, wi, w;
+    std::vector<double> e_s, we_s;
+    for (const Scene::Spring& s : scene_.springs) i.push_back(s.i), j.push_back(s.j), e_s.push_back(s.e_s);
+    for (const Scene::Spring& s : scene_.wall_springs) wi.push_back(s.i), w.push_back(s.j), we_s.push_back(s.e_s);
+    neighbors_.seed(i, j, e_s, wi, w, we_s);
+  }
 }
 
 void Simulation::step() {

@@ -131,6 +131,33 @@ TEST(DemCases, RestartFromDemH5ContinuesTheRun) {
   for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(a[la + k], b[lb + k], 1e-9) << k;
 }
 
+TEST(DemCases, RestartOfAPileKeepsItsTangentialSprings) {
+  // 1,000 discs of the packing benchmark: 0.4 s in one run, or 0.3 s then 0.1 s from that run's
+  // dem.h5. Positions, velocities and the tangential springs are restored and the contact list
+  // is kept in (i, j) order, so the two agree to round-off although the pile is chaotic.
+  ASSERT_EQ(sh("/usr/bin/python3 " + kSrc + "/tools/dem_gen_box.py 1000 " + kOut + "/box1000.csv").code, 0);
+  const std::string box = " --set dem.particles.file=" + kOut + "/box1000.csv" +
+                          " --set 'dem.wall[0].points=[-1.0, 0.0, 4.044056, 0.0]'" +
+                          " --set 'dem.wall[2].points=[4.044056, -1.0, 4.044056, 10.0]'";
+  auto pack = [&](const std::string& out, const std::string& sets) {
+    return sh(kBin + "/dem run " + kSrc + "/cases/bench/packing.toml --quiet --out " + kOut + "/" + out + sets);
+  };
+  ASSERT_EQ(pack("pile_whole.h5", box).code, 0);
+  ASSERT_EQ(pack("pile_first.h5", box + " --set run.end_time=0.3").code, 0);
+  const Result r = pack("pile_second.h5", " --set dem.particles.file=" + kOut + "/pile_first.h5 --set run.end_time=0.1" +
+                                              " --set 'dem.wall[0].points=[-1.0, 0.0, 4.044056, 0.0]'" +
+                                              " --set 'dem.wall[2].points=[4.044056, -1.0, 4.044056, 10.0]'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<std::uint64_t> dims;
+  EXPECT_GT(cosim::h5::read(kOut + "/pile_first.h5", "/restart/contacts", &dims).size(), 3000u);  // springs saved
+  const auto a = cosim::h5::read(kOut + "/pile_whole.h5", "/particles/state", &dims);
+  const auto b = cosim::h5::read(kOut + "/pile_second.h5", "/particles/state", nullptr);
+  const std::size_t n = 3 * dims[1];
+  double worst = 0;
+  for (std::size_t k = 0; k < n; ++k) worst = std::max(worst, std::abs(a[a.size() - n + k] - b[b.size() - n + k]));
+  EXPECT_LT(worst, 1e-12);
+}
+
 TEST(DemCases, TimeStepAboveTheLimitIsRefusedOrLimited) {
   // restitution.toml: critical step 9.42e-3 s (rubble-rubble, tangential mode), dt_safety 0.2
   Result r = sh(dem_run("restitution.toml", "refused.h5", "--set dem.dt=0.005"));
