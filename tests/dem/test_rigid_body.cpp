@@ -107,5 +107,24 @@ TEST(RestingContact, ColumnOfDiscsDoesNotCreep) {
   EXPECT_NEAR(0.5 * d - sim.particles().y[0], 10 * m * 9.81 / k_n, 1e-9);
 }
 
+TEST(RestingContact, SubmergedWeightBelowStillWater) {
+  // A stone whose centre is below the still-water level weighs (rho_s - rho_w) g V: its resting
+  // overlap on the bed is that over k_n; one above the level rests on its full weight.
+  const PairLaw stiff = stiffened(table1_rubble_rubble(), 100);
+  Scene s = two_material_scene(stiff, 2e-5, 0, -9.81);
+  s.settings.still_water_level = 0.5;
+  s.settings.water_density = 1000.0;
+  const double d = 0.03, V = std::numbers::pi * 0.25 * d * d;
+  s.add_wall(-1, 0, 1, 0, 1);    // the bed, under water
+  s.add_wall(2, 1, 4, 1, 1);     // a ledge above the water
+  s.add_disc(0.0, 0.5 * d, d, 0);
+  s.add_disc(3.0, 1.0 + 0.5 * d, d, 0);
+  Simulation sim(std::move(s));
+  sim.advance(50000);
+  const double wet = (2650 - 1000) * 9.81 * V / stiff.k_n, dry = 2650 * 9.81 * V / stiff.k_n;
+  EXPECT_NEAR(0.5 * d - sim.particles().y[0], wet, 1e-6 * wet);
+  EXPECT_NEAR(1.0 + 0.5 * d - sim.particles().y[1], dry, 1e-6 * dry);
+}
+
 }  // namespace
 }  // namespace dem
