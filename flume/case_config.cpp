@@ -46,6 +46,7 @@ Config config_from_case(const cosim::Case& c) {
   n.poisson_tol = c.real("flume.solver.tolerance");
   n.poisson_max_iter = int(c.integer("flume.solver.max_iterations"));
   n.threads = int(c.integer("flume.solver.threads"));
+  n.density_filter = c.flag("flume.solver.density_filter");
   cfg.water = {c.real("flume.water.density"), c.real("flume.water.viscosity")};
   cfg.air = {c.real("flume.air.density"), c.real("flume.air.viscosity")};
   if (cfg.air.rho >= cfg.water.rho) c.fail("flume.air.density", "must be below flume.water.density");

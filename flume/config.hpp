@@ -48,6 +48,7 @@ struct Numerics {
   int poisson_max_iter = 500;
   std::string poisson_solver = "mg-cg";  // "mg-cg" | "jacobi-cg" | "eigen-ic-cg"
   double vof_clip = 1e-12;    // |F| and |1 - F| below this are set to 0 / 1 (logged)
+  bool density_filter = true;   // rho, mu from a 3x3-smoothed F (Gerris's VariableFiltered) instead of F itself
   int threads = 1;            // OpenMP threads; 0: the runtime's default (OMP_NUM_THREADS or all cores)
 };
 

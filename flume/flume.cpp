@@ -136,8 +136,32 @@ void Flume::update_properties() {
   const double rw = cfg_.water.rho, ra = cfg_.air.rho;
   const double mw = rw * cfg_.water.nu, ma = ra * cfg_.air.nu;
   const int nx = grid_.nx, ny = grid_.ny;
+  const std::vector<double>* Fp = &f_.F;
+  if (cfg_.numerics.density_filter) {
+    // weights (1 2 1) x (1 2 1) / 16. A neighbour outside the grid or solid is mirrored: the cell
+    // in its row and our column, else in our row and its column, else the cell itself; so a level
+    // surface stays level up to the walls and still water stays in balance.
+    Ff_.resize(grid_.cells());
+    auto open = [&](int ii, int jj) { return ii >= 0 && ii < nx && jj >= 0 && jj < ny && ap_.Vc[grid_.c(ii, jj)] > 0; };
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        double s = 0;
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            int ii = i + di, jj = j + dj;
+            if (!open(ii, jj)) {
+              if (open(i, jj)) ii = i;
+              else if (open(ii, j)) jj = j;
+              else ii = i, jj = j;
+            }
+            s += (2 - std::abs(di)) * (2 - std::abs(dj)) * f_.F[grid_.c(ii, jj)];
+          }
+        Ff_[grid_.c(i, j)] = s / 16;
+      }
+    Fp = &Ff_;
+  }
   for (int c = 0; c < grid_.cells(); ++c) {
-    const double F = f_.F[c];
+    const double F = (*Fp)[c];
     f_.rho[c] = F * rw + (1 - F) * ra;
     f_.mu[c] = F * mw + (1 - F) * ma;
   }

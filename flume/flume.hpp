@@ -90,7 +90,7 @@ class Flume {
   std::unique_ptr<Vof> vof_;
   PoissonSolver poisson_;
   Stencil A_;
-  std::vector<double> au_, av_, b_;
+  std::vector<double> au_, av_, b_, Ff_;
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
   bool first_ = true;
   StepLog log_;

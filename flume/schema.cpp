@@ -71,6 +71,10 @@ void declare_flume_keys(Schema& s) {
   s.real("flume.solver.tolerance", 1e-10, "-", Range::open(0.0, 1e-2),
          "Relative residual of the pressure solve; tight, or the water volume drifts.");
   s.integer("flume.solver.max_iterations", 500, "-", Range::closed(1, 100000), "Iterations before the run fails.");
+  s.boolean("flume.solver.density_filter", true,
+            "Density and viscosity from F smoothed over 3 x 3 cells (weights 1-2-1 per axis), as Gerris's filtered "
+            "density: without it the one-fluid step at a density ratio of 1000 runs away in splashing flow (air "
+            "faces beside water parcels); false: sharp, from F itself. Still water stays at rest either way.");
   s.integer("flume.solver.threads", 1, "-", Range::closed(0, 256),
             "OpenMP threads; 0: OMP_NUM_THREADS or all cores. 1 by default: in a coupled run the DEM has the other "
             "core, and threads that wait on a busy core cost more than they gain.");

@@ -15,6 +15,7 @@
 
 using namespace flume;
 
+#ifndef DAMBREAK_LONG
 namespace {
 struct Score {
   double raw, shift, rms;
@@ -42,6 +43,7 @@ Score check(int refine) {
   return s;
 }
 }  // namespace
+#endif
 
 #ifdef DAMBREAK_FINE
 TEST(DamBreak, A20AndA40WithinFivePercentFinerNoWorse) {
