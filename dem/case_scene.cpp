@@ -169,7 +169,7 @@ void read_walls(const cosim::Case& c, Scene& s) {
     const auto& p = w.reals("points");
     if (p.size() < 4 || p.size() % 2) w.fail("points", "give [x0, y0, x1, y1, ...]: at least two vertices");
     const int mat = material_of(w, s, "material");
-    for (std::size_t v = 0; v + 3 < p.size(); v += 2) s.add_wall(p[v], p[v + 1], p[v + 2], p[v + 3], mat);
+    for (std::size_t v = 0; v + 3 < p.size(); v += 2) s.add_wall(p[v], p[v + 1], p[v + 2], p[v + 3], mat, v > 0);
   }
 }
 

@@ -132,7 +132,8 @@ void disc_disc(Context& c) {
 }
 
 /// Disc-segment: the closest point q of the segment to the disc's centre; n = (q - x_i)/|q - x_i|,
-/// delta_n = R_i - |q - x_i|. The wall does not move and has no rotation term.
+/// delta_n = R_i - |q - x_i|. The wall does not move and has no rotation term. A contact at a
+/// polyline vertex is counted by the segment that ends there only.
 void disc_segment(Context& c) {
   Particles& p = c.p;
   WallPairs& L = c.nl.walls;
@@ -146,7 +147,7 @@ void disc_segment(Context& c) {
     const double dx = s.x0 + u * ex - p.x[i], dy = s.y0 + u * ey - p.y[i];
     const double d2 = dx * dx + dy * dy;
     const double ri = p.radius[i];
-    if (d2 >= ri * ri || d2 == 0.0) {
+    if (d2 >= ri * ri || d2 == 0.0 || (u <= 0.0 && s.shared_start)) {
       L.e_s[k] = 0.0;
       continue;
     }

@@ -46,9 +46,12 @@ struct Particles {
 };
 
 /// A fixed wall: the segment from (x0, y0) to (x1, y1); both sides are solid to a disc.
+/// In a polyline the vertex shared with the previous segment belongs to that one
+/// (`shared_start`), so a disc on a convex corner gets one contact there, not two.
 struct Segment {
   double x0, y0, x1, y1;
   int material;
+  bool shared_start = false;
 };
 
 /// A prescribed external force on a rigid body, added in the external-forces phase: a constant
@@ -121,7 +124,9 @@ struct Scene {
   /// inertia of the real body are given (they are not the sums over the members).
   int add_body(const std::string& name, const std::vector<double>& mx, const std::vector<double>& my,
                const std::vector<double>& md, int mat, double mass, double cx, double cy, double inertia);
-  void add_wall(double x0, double y0, double x1, double y1, int mat) { walls.push_back({x0, y0, x1, y1, mat}); }
+  void add_wall(double x0, double y0, double x1, double y1, int mat, bool shared_start = false) {
+    walls.push_back({x0, y0, x1, y1, mat, shared_start});
+  }
 };
 
 }  // namespace dem

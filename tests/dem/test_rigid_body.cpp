@@ -126,5 +126,20 @@ TEST(RestingContact, SubmergedWeightBelowStillWater) {
   EXPECT_NEAR(1.0 + 0.5 * d - sim.particles().y[1], dry, 1e-6 * dry);
 }
 
+TEST(RestingContact, ConvexCornerOfAWallGivesOneContact) {
+  // A disc balanced on the apex of a polyline roof: the two segments share the vertex, which
+  // must push once (overlap m g / k_n), not twice.
+  const PairLaw stiff = stiffened(table1_rubble_rubble(), 100);
+  Scene s = two_material_scene(stiff, 2e-5, 0, -9.81);
+  const double d = 0.03, m = 2650 * std::numbers::pi * 0.25 * d * d;
+  s.add_wall(-1, -1, 0, 0, 1);
+  s.add_wall(0, 0, 1, -1, 1, true);
+  s.add_disc(0.0, 0.5 * d, d, 0);
+  Simulation sim(std::move(s));
+  sim.advance(10000);
+  EXPECT_EQ(sim.contacts().contacts, 1);
+  EXPECT_NEAR(0.5 * d - sim.particles().y[0], m * 9.81 / stiff.k_n, 1e-3 * m * 9.81 / stiff.k_n);
+}
+
 }  // namespace
 }  // namespace dem
