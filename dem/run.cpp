@@ -212,6 +212,11 @@ int run_case(const cosim::RunOptions& o) {
   }
   out.close();
   progress.finish(sim.time(), fmt::format("{} steps, {} neighbour builds", sim.steps(), sim.neighbors().builds()));
+  std::string phases;
+  const PhaseTimes& pt = sim.phase_times();
+  for (std::size_t k = 0; k < pt.seconds.size(); ++k)
+    phases += fmt::format("{}{} {:.3g} s", k ? ", " : "", PhaseTimes::kNames[k], pt.seconds[k]);
+  cosim::log_line(kProgram, o.quiet, "time in the step's phases: " + phases);
   cosim::log_line(kProgram, o.quiet && worst <= warn_at,
                   fmt::format("largest overlap {:.2f} % of the smaller diameter (t = {:.4g} s){}", 100 * worst,
                               worst_time, worst > warn_at ? ": above dem.overlap_warning" : ""));

@@ -22,11 +22,18 @@ Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
 }
 
 void Simulation::step() {
-  broad_phase();
-  clear_forces();
-  contact_phase();
-  external_forces();
-  integrate();
+  using clock = std::chrono::steady_clock;
+  auto mark = clock::now();
+  auto lap = [&](int phase) {
+    const auto now = clock::now();
+    times_.seconds[phase] += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  broad_phase(), lap(0);
+  clear_forces(), lap(1);
+  contact_phase(), lap(2);
+  external_forces(), lap(3);
+  integrate(), lap(4);
   t_ += scene_.settings.dt;
   ++steps_;
 }

@@ -6,11 +6,21 @@
 //   integrate        central differences (3)-(8); rigid bodies (33)-(38)  integrate.hpp
 // Forces at t use positions x(t) and the lagged velocities v(t - dt/2).
 #pragma once
+#include <array>
+#include <chrono>
+
 #include "contact_forces.hpp"
 #include "model.hpp"
 #include "neighbor_list.hpp"
 
 namespace dem {
+
+/// Wall seconds spent in each phase of the step, for the end-of-run log.
+struct PhaseTimes {
+  static constexpr std::array<const char*, 5> kNames{"broad phase", "clear forces", "contact forces",
+                                                      "external forces", "integrate"};
+  std::array<double, 5> seconds{};
+};
 
 class Simulation {
  public:
@@ -31,6 +41,7 @@ class Simulation {
   const NeighborList& neighbors() const { return neighbors_; }
   /// Contacts and overlap of the last step.
   const ContactStats& contacts() const { return stats_; }
+  const PhaseTimes& phase_times() const { return times_; }
   /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
   /// from the half-step velocities.
   double kinetic_energy() const;
@@ -46,6 +57,7 @@ class Simulation {
   NeighborList neighbors_;
   ContactStats stats_;
   ThreadForces thread_forces_;
+  PhaseTimes times_;
   double skin_ = 0;
   double t_ = 0;
   long steps_ = 0;
