@@ -48,6 +48,14 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   for (const char* n : kExtraNames) limit_names_.emplace_back(n);
 
   vof_ = std::make_unique<Vof>(grid_, ap_, cfg_.boundary, cfg_.numerics.vof_clip);
+  filter_plain_.assign(grid_.cells(), 0);
+  for (int j = 1; j < ny - 1; ++j)
+    for (int i = 1; i < nx - 1; ++i) {
+      bool all = true;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
+      filter_plain_[grid_.c(i, j)] = all;
+    }
   init_water();
   update_properties();
   init_pressure();
@@ -143,8 +151,16 @@ void Flume::update_properties() {
     // surface stays level up to the walls and still water stays in balance.
     Ff_.resize(grid_.cells());
     auto open = [&](int ii, int jj) { return ii >= 0 && ii < nx && jj >= 0 && jj < ny && ap_.Vc[grid_.c(ii, jj)] > 0; };
+    const auto& F = f_.F;
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
+        const int c = grid_.c(i, j);
+        if (i > 0 && i < nx - 1 && j > 0 && j < ny - 1 && filter_plain_[c]) {  // all neighbours open
+          Ff_[c] = (4 * F[c] + 2 * (F[c - 1] + F[c + 1] + F[c - nx] + F[c + nx]) + F[c - nx - 1] + F[c - nx + 1] +
+                    F[c + nx - 1] + F[c + nx + 1]) /
+                   16;
+          continue;
+        }
         double s = 0;
         for (int dj = -1; dj <= 1; ++dj)
           for (int di = -1; di <= 1; ++di) {

@@ -91,6 +91,7 @@ class Flume {
   PoissonSolver poisson_;
   Stencil A_;
   std::vector<double> au_, av_, b_, Ff_;
+  std::vector<unsigned char> filter_plain_;  // cells whose 3 x 3 neighbourhood is open: the filter's fast path
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
   bool first_ = true;
   StepLog log_;

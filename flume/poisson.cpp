@@ -22,7 +22,7 @@ void Stencil::resize(int nx_, int ny_) {
 void Stencil::apply(const double* x, double* y) const {
   for_rows(ny, long(nx) * ny, [&](int j) {
     const int row = j * nx;
-    for (int i = 0; i < nx; ++i) {
+    auto at = [&](int i) {
       const int c = row + i;
       double s = d[c] * x[c];
       if (i + 1 < nx) s -= e[c] * x[c + 1];
@@ -30,7 +30,22 @@ void Stencil::apply(const double* x, double* y) const {
       if (j + 1 < ny) s -= n[c] * x[c + nx];
       if (j > 0) s -= n[c - nx] * x[c - nx];
       y[c] = s;
+    };
+    if (j == 0 || j == ny - 1 || nx < 3) {
+      for (int i = 0; i < nx; ++i) at(i);
+      return;
     }
+    at(0);
+    // interior: all four neighbours exist, no branches (vectorises)
+    const double* dd = d.data() + row;
+    const double* ee = e.data() + row;
+    const double* en = n.data() + row;
+    const double* es = n.data() + row - nx;
+    const double* xc = x + row;
+    double* yc = y + row;
+    for (int i = 1; i < nx - 1; ++i)
+      yc[i] = dd[i] * xc[i] - ee[i] * xc[i + 1] - ee[i - 1] * xc[i - 1] - en[i] * xc[i + nx] - es[i] * xc[i - nx];
+    at(nx - 1);
   });
 }
 
@@ -63,30 +78,45 @@ void remove_mean(const Stencil& A, double* x) {
     if (A.d[c] > 0) x[c] -= mean;
 }
 
-// One red-black Gauss-Seidel half sweep over the cells of one colour ((i + j) % 2 == colour).
-void gs_colour(const Stencil& A, const double* r, double* z, int colour) {
+// One red-black Gauss-Seidel half sweep over the cells of one colour ((i + j) % 2 == colour);
+// inv is 1/diagonal, 0 on inactive cells (which so stay 0).
+void gs_colour(const Stencil& A, const double* inv, const double* r, double* z, int colour) {
   const int nx = A.nx, ny = A.ny;
   for_rows(ny, long(nx) * ny, [&](int j) {
     const int row = j * nx;
-    for (int i = (j + colour) & 1; i < nx; i += 2) {
+    auto at = [&](int i) {
       const int c = row + i;
-      const double dc = A.d[c];
-      if (dc <= 0) continue;
       double s = r[c];
       if (i + 1 < nx) s += A.e[c] * z[c + 1];
       if (i > 0) s += A.e[c - 1] * z[c - 1];
       if (j + 1 < ny) s += A.n[c] * z[c + nx];
       if (j > 0) s += A.n[c - nx] * z[c - nx];
-      z[c] = s / dc;
+      z[c] = s * inv[c];
+    };
+    const int i0 = (j + colour) & 1;
+    if (j == 0 || j == ny - 1 || nx < 3) {
+      for (int i = i0; i < nx; i += 2) at(i);
+      return;
     }
+    if (i0 == 0) at(0);
+    const double* e = A.e.data() + row;
+    const double* nn = A.n.data() + row;
+    const double* ns = A.n.data() + row - nx;
+    const double* rr = r + row;
+    const double* iv = inv + row;
+    double* zz = z + row;
+    const int i_first = i0 == 0 ? 2 : 1;
+    for (int i = i_first; i < nx - 1; i += 2)
+      zz[i] = (rr[i] + e[i] * zz[i + 1] + e[i - 1] * zz[i - 1] + nn[i] * zz[i + nx] + ns[i] * zz[i - nx]) * iv[i];
+    if (((nx - 1 + j + colour) & 1) == 0) at(nx - 1);
   });
 }
 }  // namespace
 
 struct PoissonSolver::Multigrid {
   struct Level {
-    Stencil A;
-    std::vector<double> r, z, res;
+    Stencil A;  // unused on level 0 (the fine operator is passed in)
+    std::vector<double> r, z, res, inv;
   };
   std::vector<Level> levels;  // levels[0].A is a copy of the fine operator's shape only
   static constexpr int kPre = 2, kCoarseSweeps = 10;
@@ -103,12 +133,14 @@ struct PoissonSolver::Multigrid {
         L.r.assign(std::size_t(nx) * ny, 0.0);
         L.z = L.r;
         L.res = L.r;
+        L.inv = L.r;
         levels.push_back(std::move(L));
         if (nx * ny <= 32 || (nx <= 2 && ny <= 2)) break;
         nx = (nx + 1) / 2;
         ny = (ny + 1) / 2;
       }
     }
+    for (std::size_t k = 0; k < fine.d.size(); ++k) levels[0].inv[k] = fine.d[k] > 0 ? 1.0 / fine.d[k] : 0.0;
     for (std::size_t l = 1; l < levels.size(); ++l) {
       const Stencil& f = l == 1 ? fine : levels[l - 1].A;
       Stencil& c = levels[l].A;
@@ -138,29 +170,31 @@ struct PoissonSolver::Multigrid {
         c.d[k] = c.d[k] > 1e-300 ? 0.5 * c.d[k] : 0.0;
         c.e[k] *= 0.5;
         c.n[k] *= 0.5;
+        levels[l].inv[k] = c.d[k] > 0 ? 1.0 / c.d[k] : 0.0;
       }
     }
   }
 
   void vcycle(const Stencil& fine, std::size_t l, const double* r, double* z) {
     const Stencil& A = l == 0 ? fine : levels[l].A;
+    const double* inv = levels[l].inv.data();
     const int N = A.nx * A.ny;
     std::fill(z, z + N, 0.0);
     if (l + 1 == levels.size()) {
       for (int s = 0; s < kCoarseSweeps; ++s) {
-        gs_colour(A, r, z, 0);
-        gs_colour(A, r, z, 1);
+        gs_colour(A, inv, r, z, 0);
+        gs_colour(A, inv, r, z, 1);
       }
       for (int s = 0; s < kCoarseSweeps; ++s) {
-        gs_colour(A, r, z, 1);
-        gs_colour(A, r, z, 0);
+        gs_colour(A, inv, r, z, 1);
+        gs_colour(A, inv, r, z, 0);
       }
       if (A.singular) remove_mean(A, z);
       return;
     }
     for (int s = 0; s < kPre; ++s) {
-      gs_colour(A, r, z, 0);
-      gs_colour(A, r, z, 1);
+      gs_colour(A, inv, r, z, 0);
+      gs_colour(A, inv, r, z, 1);
     }
     Level& L = levels[l];
     A.apply(z, L.res.data());
@@ -178,8 +212,8 @@ struct PoissonSolver::Multigrid {
         if (A.d[c] > 0) z[c] += C.z[(i / 2) + C.A.nx * (j / 2)];
       }
     for (int s = 0; s < kPre; ++s) {
-      gs_colour(A, r, z, 1);
-      gs_colour(A, r, z, 0);
+      gs_colour(A, inv, r, z, 1);
+      gs_colour(A, inv, r, z, 0);
     }
   }
 };
