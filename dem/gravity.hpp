@@ -6,11 +6,14 @@
 // Rigid bodies get their weight at the body (their mass is the real body's, not the members');
 // the caisson's buoyancy comes with the fluid pressure, not here.
 // Units: N per thickness. No stability limit.
+// This term opens the step's force accumulation: it SETS every disc's and body's force to its
+// weight (zero for fixed discs and body members) and its torque to zero, so no separate pass
+// clears the accumulators.
 #pragma once
 #include "model.hpp"
 
 namespace dem {
 
-void add_weight(Particles& p, Bodies& b, const Settings& s);
+void set_weight(Particles& p, Bodies& b, const Settings& s);
 
 }  // namespace dem

@@ -30,10 +30,9 @@ void Simulation::step() {
     mark = now;
   };
   broad_phase(), lap(0);
-  clear_forces(), lap(1);
+  external_forces(), lap(1);
   contact_phase(), lap(2);
-  external_forces(), lap(3);
-  integrate(), lap(4);
+  integrate(), lap(3);
   t_ += scene_.settings.dt;
   ++steps_;
 }
@@ -42,24 +41,13 @@ void Simulation::broad_phase() {
   if (neighbors_.needs_rebuild(scene_.particles)) neighbors_.build(scene_.particles, scene_.walls, skin_);
 }
 
-void Simulation::clear_forces() {
-  Particles& p = scene_.particles;
-  std::fill(p.fx.begin(), p.fx.end(), 0.0);
-  std::fill(p.fy.begin(), p.fy.end(), 0.0);
-  std::fill(p.torque.begin(), p.torque.end(), 0.0);
-  Bodies& b = scene_.bodies;
-  std::fill(b.fx.begin(), b.fx.end(), 0.0);
-  std::fill(b.fy.begin(), b.fy.end(), 0.0);
-  std::fill(b.torque.begin(), b.torque.end(), 0.0);
-}
-
 void Simulation::contact_phase() {
   stats_ = contact_forces(scene_.particles, scene_.walls, scene_.laws, neighbors_, scene_.settings.dt,
                           thread_forces_, scene_.settings.threads);
 }
 
 void Simulation::external_forces() {
-  add_weight(scene_.particles, scene_.bodies, scene_.settings);
+  set_weight(scene_.particles, scene_.bodies, scene_.settings);
   add_body_forcing(scene_.bodies, t_);
 }
 

@@ -1,8 +1,8 @@
 // The DEM time loop. One step, as named phases (STYLE.md 1):
 //   broad phase      rebuild the neighbour list when a disc moved more than half the skin
-//   clear forces
+//   external forces  weight, submerged weight (these start the force   gravity.hpp, forcing.hpp
+//                    accumulators); prescribed body forces
 //   contact forces   narrow phase and the contact law, eqs. (9)-(20)      contact_forces.hpp
-//   external forces  weight, submerged weight; prescribed body forces      gravity.hpp, forcing.hpp
 //   integrate        central differences (3)-(8); rigid bodies (33)-(38)  integrate.hpp
 // Forces at t use positions x(t) and the lagged velocities v(t - dt/2).
 #pragma once
@@ -17,9 +17,9 @@ namespace dem {
 
 /// Wall seconds spent in each phase of the step, for the end-of-run log.
 struct PhaseTimes {
-  static constexpr std::array<const char*, 5> kNames{"broad phase", "clear forces", "contact forces",
-                                                      "external forces", "integrate"};
-  std::array<double, 5> seconds{};
+  static constexpr std::array<const char*, 4> kNames{"broad phase", "external forces", "contact forces",
+                                                      "integrate"};
+  std::array<double, 4> seconds{};
 };
 
 class Simulation {
@@ -48,9 +48,8 @@ class Simulation {
 
  private:
   void broad_phase();
-  void clear_forces();
-  void contact_phase();
   void external_forces();
+  void contact_phase();
   void integrate();
 
   Scene scene_;
