@@ -77,7 +77,11 @@ class Output {
     const Fields& f = fl.fields();
     fields_->append(fl.time(), {f.F, uc_, vc_, f.p});
     times_.push_back(fl.time());
-    file_.flush();
+    if (file_.maybe_flush()) write_xdmf(fl);
+  }
+
+  /// The sidecar lists the snapshots flushed so far, so a killed run's flume.xmf opens.
+  void write_xdmf(const Flume& fl) {
     const std::filesystem::path p(path_);
     cosim::xdmf::write_rect_fields(p.parent_path() / (p.stem().string() + ".xmf"), p.filename().string(),
                                    std::size_t(fl.grid().nx), std::size_t(fl.grid().ny), times_,
@@ -104,11 +108,14 @@ class Output {
     diag_->append(s.t, {std::span(row, 1), std::span(row + 1, 1), std::span(row + 2, 1), std::span(row + 3, 1),
                         std::span(row + 4, 1), std::span(row + 5, 1), std::span(row + 6, 1), std::span(row + 7, 1),
                         std::span(row + 8, 1)});
-    file_.maybe_flush();
+    if (file_.maybe_flush()) write_xdmf(fl);
   }
 
   void summary(const std::string& name, double value) { file_.attribute("/diagnostics", name, value); }
-  void flush() { file_.flush(); }
+  void finish(const Flume& fl) {
+    file_.flush();
+    write_xdmf(fl);
+  }
 
  private:
   std::string path_;
@@ -175,6 +182,7 @@ int run_case(const cosim::RunOptions& o) {
   std::vector<long> limit_count(fl.limit_names().size(), 0);
   // ---- the time loop: step (limit dt, advect VOF, update properties, predict, project, correct), output
   output.snapshot(fl);
+  output.finish(fl);  // the grid and the first snapshot are on disk before the first step
   next_fields = dt_fields;
   output.probes(fl);
   next_probes = dt_probes;
@@ -211,7 +219,7 @@ int run_case(const cosim::RunOptions& o) {
   output.summary("cpu_seconds", cpu);
   output.summary("poisson_seconds_total", poisson_s);
   output.summary("threads", double(thread_count()));
-  output.flush();
+  output.finish(fl);
   std::string lim_text;
   for (std::size_t k = 0; k < limit_count.size(); ++k)
     if (limit_count[k]) lim_text += fmt::format(" {} {},", fl.limit_names()[k], limit_count[k]);

@@ -26,3 +26,7 @@ target_compile_definitions(flume_sloshing PRIVATE SLOSHING_PERIODS=8.2)
 add_test(NAME flume_bench_dambreak COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_dambreak.py
          --bin ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(flume_bench_dambreak PROPERTIES LABELS bench TIMEOUT 1800)
+
+# `flume run` end to end (needs the executable).
+cosim_add_test(NAME flume_cli SOURCES test_cli.cpp LIBS cosim_shared LABELS unit TIMEOUT 120)
+add_dependencies(flume_cli flume)
