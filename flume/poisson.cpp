@@ -64,18 +64,17 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 
 // Mean over the active cells; subtracted where the operator is singular.
 void remove_mean(const Stencil& A, double* x) {
+  // inactive entries are 0 on entry (b and r are zeroed there, the preconditioners leave them 0)
+  const int N = A.nx * A.ny;
   double s = 0;
   long m = 0;
-  const int N = A.nx * A.ny;
-  for (int c = 0; c < N; ++c)
-    if (A.d[c] > 0) {
-      s += x[c];
-      ++m;
-    }
+  for (int c = 0; c < N; ++c) {
+    s += x[c];
+    m += A.d[c] > 0;
+  }
   if (m == 0) return;
   const double mean = s / double(m);
-  for (int c = 0; c < N; ++c)
-    if (A.d[c] > 0) x[c] -= mean;
+  for (int c = 0; c < N; ++c) x[c] = A.d[c] > 0 ? x[c] - mean : 0.0;
 }
 
 // One red-black Gauss-Seidel half sweep over the cells of one colour ((i + j) % 2 == colour);
