@@ -4,6 +4,7 @@
 usage: bench_dambreak.py [--bin build/bin] [--n 10 20 40] [--threads 1 2] [--work DIR]
 env:   INTERFOAM_RUN=path/to/run_openfoam.sh  also times OpenFOAM's interFoam on the same tank,
        cells and Courant number (the runner takes N = a/dx and writes dambreak_cost.csv to $RESULTS)
+       OMP_WAIT_POLICY (default here: passive) for the flume runs
 
 Prints per run: cells, steps, wall and CPU seconds (user + sys of the whole process, output
 included), microseconds per cell-update (CPU s / (cells x steps); with 2 threads the wall-clock
@@ -55,7 +56,9 @@ def main():
             sys.exit('N must be a multiple of 10 (the case is written at a/10 and refined)')
         for th in a.threads:
             out = os.path.join(work, 'flume_N%d_t%d.h5' % (n, th))
-            env = dict(os.environ, OMP_NUM_THREADS=str(th))
+            # threads that spin at the smoother's barriers while the other core is busy cost more
+            # than they gain: let them sleep (the OpenMP runtime reads this at start-up only)
+            env = dict(os.environ, OMP_NUM_THREADS=str(th), OMP_WAIT_POLICY=os.environ.get('OMP_WAIT_POLICY', 'passive'))
             wall, cpu = timed([os.path.join(a.bin, 'flume'), 'run', case, '--quiet', '--out', out,
                                '--set', 'flume.grid.refine=%d' % (n // 10), '--set', 'flume.solver.threads=%d' % th], env)
             with h5py.File(out, 'r') as f:
