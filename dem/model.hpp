@@ -26,7 +26,7 @@ enum ParticleFlag : std::uint8_t {
   kLockRotation = 2,  // translates only (inv_inertia = 0)
 };
 
-/// Discs. Hot arrays, one entry per disc; 12 doubles + 2 ints + 1 byte = 105 bytes per disc.
+/// Discs. Hot arrays, one entry per disc; 13 doubles + 2 ints + 1 byte = 113 bytes per disc.
 /// Members of a rigid body are discs too (body >= 0): the body integrates them and places them.
 struct Particles {
   std::vector<double> x, y, theta;    // m, m, rad: position at whole steps

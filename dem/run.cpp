@@ -203,7 +203,8 @@ int run_case(const cosim::RunOptions& o) {
       }
       if (k % snapshot_every == 0 || k == steps) out.snapshot();
       out.flush_if_due();
-      progress.update(sim.time());
+      if (k % 64 == 0)
+        progress.update(sim.time(), fmt::format("{} contacts, overlap {:.2f} %", sim.contacts().contacts, 100 * ov));
       cosim::check_interrupt();
     }
   } catch (...) {
