@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "scenes.hpp"
@@ -44,6 +45,34 @@ TEST(RigidBody, FreeDriftConservesMomentumAndAngularMomentum) {
   const double rx = p.x[m1] - B.x[0], ry = p.y[m1] - B.y[0];
   EXPECT_NEAR(p.vx[m1], B.vx[0] - B.omega[0] * ry, 1e-12);
   EXPECT_NEAR(p.vy[m1], B.vy[0] + B.omega[0] * rx, 1e-12);
+}
+
+TEST(RigidBody, CaissonTiltsUnderAMomentAsItsBaseSpringsSay) {
+  // The caisson (0.4 m x 0.4 m, 280 kg) on the seabed, rubble-caisson law (k_n 6.2e4 per contact),
+  // with a constant moment M. Its 39 overlapped base discs at offsets x_k are normal springs in
+  // parallel: vertical stiffness 39 k_n, rotational k_n sum x_k^2, less the weight's overturning
+  // W h (h: centre of gravity above the base). Static answers: settlement W / (39 k_n) and tilt
+  // theta = M / (k_n sum x_k^2 - W h). This checks the members' torque about the centre of
+  // gravity and their rigid placement.
+  Scene s = clump_scene(0, -9.81);
+  s.add_wall(-1, 0, 2, 0, 1);
+  const double mass = 280, M = 50;
+  const int b = add_rectangle_body(s, "caisson", 0.0, 0.0, 0.4, 0.4, 0.02, 0, mass, 0.2, 0.2, mass * 0.32 / 12);
+  s.bodies.forcing[b].moment = M;
+  double sum_x2 = 0;
+  int base = 0;
+  for (int m = s.bodies.first_member[b]; m < s.bodies.first_member[b] + s.bodies.member_count[b]; ++m)
+    if (std::abs(s.bodies.member_dy[m] + 0.19) < 1e-12) sum_x2 += s.bodies.member_dx[m] * s.bodies.member_dx[m], ++base;
+  ASSERT_EQ(base, 39);
+  Simulation sim(std::move(s));
+  sim.advance(100000);  // 2 s: the rocking (zeta about 0.15) has died out
+  const double k_n = 6.2e4, W = mass * 9.81;
+  const double settle = W / (base * k_n), theta = M / (k_n * sum_x2 - W * 0.2);
+  std::printf("settlement %.4e m (static %.4e), tilt %.4e rad (static %.4e)\n", 0.2 - sim.bodies().y[0], settle,
+              sim.bodies().theta[0], theta);
+  EXPECT_NEAR(0.2 - sim.bodies().y[0], settle, 0.01 * settle);
+  EXPECT_NEAR(sim.bodies().theta[0], theta, 0.02 * theta);
+  EXPECT_LT(std::abs(sim.bodies().omega[0]), 1e-4);  // at rest: the rocking would be ~0.1 rad/s
 }
 
 TEST(RigidBody, CollisionConservesLinearMomentum) {
