@@ -36,27 +36,31 @@ class Advection final : public MomentumTerm {
     const int nx = g.nx, ny = g.ny;
     const auto& u = f.u;
     const auto& v = f.v;
-    // slope of u along x at x-face (i, j), between the neighbouring faces; 0 at the ends
-    auto su_x = [&](int i, int j) {
-      if (i <= 0 || i >= nx) return 0.0;
-      const int k = g.fx(i, j);
-      return van_leer((u[k] - u[k - 1]) / g.dx[i - 1], (u[k + 1] - u[k]) / g.dx[i]);
-    };
-    auto su_y = [&](int i, int j) {
-      if (j <= 0 || j >= ny - 1) return 0.0;
-      const int k = g.fx(i, j);
-      return van_leer((u[k] - u[k - (nx + 1)]) / g.dyv[j], (u[k + (nx + 1)] - u[k]) / g.dyv[j + 1]);
-    };
-    auto sv_y = [&](int i, int j) {
-      if (j <= 0 || j >= ny) return 0.0;
-      const int k = g.fy(i, j);
-      return van_leer((v[k] - v[k - nx]) / g.dy[j - 1], (v[k + nx] - v[k]) / g.dy[j]);
-    };
-    auto sv_x = [&](int i, int j) {
-      if (i <= 0 || i >= nx - 1) return 0.0;
-      const int k = g.fy(i, j);
-      return van_leer((v[k] - v[k - 1]) / g.dxu[i], (v[k + 1] - v[k]) / g.dxu[i + 1]);
-    };
+    // Limited slopes, once per face: of u along x and y at the x-faces, of v along y and x at the
+    // y-faces; 0 at the ends (first order next to a boundary).
+    sux_.assign(g.nfx(), 0.0);
+    suy_.assign(g.nfx(), 0.0);
+    svy_.assign(g.nfy(), 0.0);
+    svx_.assign(g.nfy(), 0.0);
+    for_rows(ny, long(nx) * ny, [&](int j) {
+      for (int i = 1; i < nx; ++i) {
+        const int k = g.fx(i, j);
+        sux_[k] = van_leer((u[k] - u[k - 1]) / g.dx[i - 1], (u[k + 1] - u[k]) / g.dx[i]);
+        if (j > 0 && j < ny - 1)
+          suy_[k] = van_leer((u[k] - u[k - (nx + 1)]) / g.dyv[j], (u[k + (nx + 1)] - u[k]) / g.dyv[j + 1]);
+      }
+    });
+    for_rows(ny + 1, long(nx) * ny, [&](int j) {
+      for (int i = 0; i < nx; ++i) {
+        const int k = g.fy(i, j);
+        if (j > 0 && j < ny) svy_[k] = van_leer((v[k] - v[k - nx]) / g.dy[j - 1], (v[k + nx] - v[k]) / g.dy[j]);
+        if (i > 0 && i < nx - 1) svx_[k] = van_leer((v[k] - v[k - 1]) / g.dxu[i], (v[k + 1] - v[k]) / g.dxu[i + 1]);
+      }
+    });
+    auto su_x = [&](int i, int j) { return sux_[g.fx(i, j)]; };
+    auto su_y = [&](int i, int j) { return suy_[g.fx(i, j)]; };
+    auto sv_y = [&](int i, int j) { return svy_[g.fy(i, j)]; };
+    auto sv_x = [&](int i, int j) { return svx_[g.fy(i, j)]; };
 
     // u-equation, interior x-faces
     for_rows(ny, long(nx) * ny, [&](int j) {
@@ -141,6 +145,9 @@ class Advection final : public MomentumTerm {
       }
     });
   }
+
+ private:
+  std::vector<double> sux_, suy_, svy_, svx_;
 };
 }  // namespace
 
