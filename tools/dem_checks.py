@@ -14,17 +14,20 @@ def arguments(doc, tol, **extra):
     return ap.parse_args()
 
 
-def figure(size=(7, 4)):
+def figure(size=(7, 4), rows=1):
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    return plt.subplots(figsize=size)
+    return plt.subplots(rows, 1, figsize=size, sharex=rows > 1)
 
 
-def save(fig, ax, path, xlabel, ylabel, title, legend_size=None):
+def save(fig, ax, path, xlabel, ylabel, title, legend_size=None, lower=None, lower_xlabel=''):
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.legend(fontsize=legend_size)
+    if lower is not None:
+        lower.set_xlabel(lower_xlabel)
+        lower.legend(fontsize=legend_size)
     fig.tight_layout()
     fig.savefig(path, dpi=120)

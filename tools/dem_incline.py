@@ -64,13 +64,19 @@ def main():
         bad += not ok
         results.append((f'{name} ({kind}, {deg:.0f} deg)', s, want))
     if a.plot:
-        fig, ax = figure((7, 4.5))
+        fig, (ax, dev) = figure((7, 6.5), rows=2)
         for label, s, want in results:
             line, = ax.plot(t, s, label=label)
             if want:
                 ax.plot(t, 0.5 * want * t ** 2, ':', color=line.get_color(), lw=1)
-        save(fig, ax, a.plot, 't (s)', 'sliding distance down the slope (m)',
-             'Incline (dotted: analytic a t^2/2 from rest)', legend_size=8)
+                dev.plot(t, 1e3 * (s - 0.5 * want * t ** 2), color=line.get_color(), label=label)
+            else:
+                dev.plot(t, 1e3 * s, color=line.get_color(), label=label + ': sticks')
+        dev.set_ylabel('measured - a t^2/2 (mm)')
+        dev.set_title('straight lines: the same acceleration, after a head start while the tangential spring loads',
+                      fontsize=8)
+        save(fig, ax, a.plot, '', 'sliding distance down the slope (m)',
+             'Incline (dotted: analytic a t^2/2 from rest)', legend_size=8, lower=dev, lower_xlabel='t (s)')
     if a.check and (bad or not results):
         sys.exit(1)
 
