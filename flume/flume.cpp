@@ -152,7 +152,7 @@ void Flume::update_properties() {
     Ff_.resize(grid_.cells());
     auto open = [&](int ii, int jj) { return ii >= 0 && ii < nx && jj >= 0 && jj < ny && ap_.Vc[grid_.c(ii, jj)] > 0; };
     const auto& F = f_.F;
-    for (int j = 0; j < ny; ++j)
+    for_rows(ny, long(nx) * ny, [&](int j) {
       for (int i = 0; i < nx; ++i) {
         const int c = grid_.c(i, j);
         if (i > 0 && i < nx - 1 && j > 0 && j < ny - 1 && filter_plain_[c]) {  // all neighbours open
@@ -174,6 +174,7 @@ void Flume::update_properties() {
           }
         Ff_[grid_.c(i, j)] = s / 16;
       }
+    });
     Fp = &Ff_;
   }
   for (int c = 0; c < grid_.cells(); ++c) {
@@ -283,7 +284,8 @@ void Flume::correct(double dt) {
   const Grid& g = grid_;
   const int nx = g.nx, ny = g.ny;
   const auto& p = f_.p;
-  for (int j = 0; j < ny; ++j)
+  const long cells = long(nx) * ny;
+  for_rows(ny, cells, [&](int j) {
     for (int i = 0; i <= nx; ++i) {
       const int k = g.fx(i, j);
       if (ap_.Ax[k] == 0.0) continue;
@@ -299,7 +301,8 @@ void Flume::correct(double dt) {
       }
       f_.u[k] -= dt * (pr - pl) / (f_.rho_u[k] * g.dxu[i]);
     }
-  for (int j = 0; j <= ny; ++j)
+  });
+  for_rows(ny + 1, cells, [&](int j) {
     for (int i = 0; i < nx; ++i) {
       const int k = g.fy(i, j);
       if (ap_.Ay[k] == 0.0) continue;
@@ -315,6 +318,7 @@ void Flume::correct(double dt) {
       }
       f_.v[k] -= dt * (pt - pb) / (f_.rho_v[k] * g.dyv[j]);
     }
+  });
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "flume.hpp"
+#include "parallel.hpp"
 
 namespace flume {
 
@@ -42,18 +43,20 @@ class Viscosity final : public MomentumTerm {
     txx_.resize(g.cells());
     tyy_.resize(g.cells());
     txy_.assign(std::size_t(nx + 1) * (ny + 1), 0.0);
-    for (int j = 0; j < ny; ++j)
+    const long cells = long(nx) * ny;
+    for_rows(ny, cells, [&](int j) {
       for (int i = 0; i < nx; ++i) {
         const int c = g.c(i, j);
         txx_[c] = 2 * f.mu[c] * (u[g.fx(i + 1, j)] - u[g.fx(i, j)]) / g.dx[i];
         tyy_[c] = 2 * f.mu[c] * (v[g.fy(i, j + 1)] - v[g.fy(i, j)]) / g.dy[j];
       }
+    });
     const bool noslip_l = fl.boundary(kLeft) == BoundaryKind::NoSlip;
     const bool noslip_r = fl.boundary(kRight) == BoundaryKind::NoSlip;
     const bool noslip_b = fl.boundary(kBottom) == BoundaryKind::NoSlip;
     const bool noslip_t = fl.boundary(kTop) == BoundaryKind::NoSlip;
     // corners (i, j) at (xf[i], yf[j])
-    for (int j = 0; j <= ny; ++j)
+    for_rows(ny + 1, cells, [&](int j) {
       for (int i = 0; i <= nx; ++i) {
         const bool left = i == 0, right = i == nx, bottom = j == 0, top = j == ny;
         if ((left || right) && (bottom || top)) continue;  // the tank's corners: both velocities 0
@@ -87,7 +90,8 @@ class Viscosity final : public MomentumTerm {
         }
         txy_[i + (nx + 1) * j] = mu * (dudy + dvdx);
       }
-    for (int j = 0; j < ny; ++j)
+    });
+    for_rows(ny, cells, [&](int j) {
       for (int i = 1; i < nx; ++i) {
         const int k = g.fx(i, j);
         if (ap.Ax[k] == 0.0) continue;
@@ -95,7 +99,9 @@ class Viscosity final : public MomentumTerm {
         const double dtxy = (txy_[i + (nx + 1) * (j + 1)] - txy_[i + (nx + 1) * j]) / g.dy[j];
         au[k] += (dtxx + dtxy) / f.rho_u[k];
       }
-    for (int j = 1; j < ny; ++j)
+    });
+    for_rows(ny - 1, cells, [&](int jm) {
+      const int j = jm + 1;
       for (int i = 0; i < nx; ++i) {
         const int k = g.fy(i, j);
         if (ap.Ay[k] == 0.0) continue;
@@ -103,6 +109,7 @@ class Viscosity final : public MomentumTerm {
         const double dtxy = (txy_[(i + 1) + (nx + 1) * j] - txy_[i + (nx + 1) * j]) / g.dx[i];
         av[k] += (dtyy + dtxy) / f.rho_v[k];
       }
+    });
   }
 
  private:
