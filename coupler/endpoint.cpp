@@ -33,6 +33,7 @@ RunState Endpoint::state() const { return static_cast<RunState>(seg_.header().st
 
 bool Endpoint::keep_waiting() {
   heartbeat();
+  if (cosim::interrupt_signal()) return false;
   // The coordinator is our parent: when it is gone, nobody will open another window.
   if (getppid() != parent_) return false;
   RunState s = state();
@@ -67,6 +68,8 @@ std::span<const double> Endpoint::wait_panels() {
       throw cosim::RunError(fmt::format("coupling: no panels from the flume after {} s", timeout_s_));
     usleep(2000);
   }
+  if (state() != RunState::Ready && state() != RunState::Running)
+    throw cosim::RunError("coupling: the run stopped before the flume published its panels");
   panel_count_ = seg_.panel_count();
   auto p = seg_.panels().first(std::size_t(panel_count_) * 5);
   if (panel_hash(p) != seg_.header().panel_hash) throw cosim::RunError("coupling: panel geometry hash mismatch");
@@ -78,6 +81,7 @@ std::optional<Endpoint::Window> Endpoint::next_window() {
   require(Step::Ready, "next_window");
   if (!wait_on(me_->go, [this] { return keep_waiting(); })) {
     step_ = Step::Over;
+    if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
     return std::nullopt;
   }
   const Header& h = seg_.header();

@@ -14,7 +14,10 @@
 #include "cosim/case.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
+#include "segment.hpp"
 #include "supervisor.hpp"
+
+#include <sys/wait.h>
 
 namespace coupler {
 
@@ -32,6 +35,7 @@ int run_case(const cosim::RunOptions& o) {
                   "coupling windows are not built yet: running the flume (caisson fixed) and the DEM (no fluid "
                   "forces) side by side, uncoupled");
 
+  remove_stale_segments();  // left in /dev/shm by runs that were killed outright
   const std::string bin = own_bin_dir();
   setenv("COSIM_PROGRESS", "plain", 1);  // two solvers, one terminal: plain log lines from each
   auto args_for = [&](const std::string& out) {
@@ -47,8 +51,12 @@ int run_case(const cosim::RunOptions& o) {
 
   std::vector<std::pair<std::string, std::pair<std::string, std::string>>> links;
   auto link_if = [&](const std::string& file, const std::string& name, const std::string& object) {
-    if (std::filesystem::exists(run_dir / file) && cosim::h5::exists((run_dir / file).string(), object))
-      links.push_back({name, {file, object}});
+    try {
+      if (std::filesystem::exists(run_dir / file) && cosim::h5::exists((run_dir / file).string(), object))
+        links.push_back({name, {file, object}});
+    } catch (const std::exception&) {
+      // A side killed while creating its file leaves nothing to link; the run's error says why.
+    }
   };
   link_if("flume.h5", "flume", "/");
   link_if("dem.h5", "dem", "/");
@@ -57,6 +65,10 @@ int run_case(const cosim::RunOptions& o) {
   cosim::h5::write_links((run_dir / "run.h5").string(), c.text_after_overrides(), links);
 
   if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
+  if (failed >= 0 && WIFEXITED(children[static_cast<std::size_t>(failed)].status) &&
+      WEXITSTATUS(children[static_cast<std::size_t>(failed)].status) == cosim::kExitBadInput)
+    throw cosim::InputError(fmt::format("{} refused the case (see its message above); the other side was stopped",
+                                        children[static_cast<std::size_t>(failed)].name));
   if (failed >= 0)
     throw cosim::RunError(fmt::format("{} failed ({}); the other side was stopped; files in {} keep what was written",
                                       children[static_cast<std::size_t>(failed)].name,

@@ -40,9 +40,14 @@ void Coordinator::wait_ready(double timeout_s) {
       check_error(s);
       if (!alive_(s)) throw PartnerFailed{s, "ended before the first window"};
     }
-    if (seconds_since(start) > timeout_s)
-      throw PartnerFailed{h.side[0].attached.load() ? Side::Dem : Side::Flume,
-                          fmt::format("not ready after {} s", timeout_s)};
+    if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
+    if (seconds_since(start) > timeout_s) {
+      // The flume is late until it has attached and published its panels; then the DEM is.
+      const bool flume_ready =
+          h.side[0].attached.load() && h.state.load() == static_cast<std::uint32_t>(RunState::Ready);
+      const Side late = flume_ready ? Side::Dem : Side::Flume;
+      throw PartnerFailed{late, fmt::format("not ready after {} s", timeout_s)};
+    }
     usleep(2000);
   }
   (void)seg_.panel_count();  // checked against the capacity
@@ -52,6 +57,7 @@ void Coordinator::wait_ready(double timeout_s) {
 void Coordinator::wait_done(Side s) {
   SideBlock& b = seg_.header().side[static_cast<int>(s)];
   bool ok = wait_on(b.done, [&] {
+    if (cosim::interrupt_signal()) return false;
     if (b.error_code.load() != 0) return false;
     if (!alive_(s)) return false;
     double silent = (monotonic_ns() - b.heartbeat_ns.load()) * 1e-9;
@@ -59,6 +65,7 @@ void Coordinator::wait_done(Side s) {
   });
   check_error(s);
   if (!ok) {
+    if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
     if (!alive_(s)) throw PartnerFailed{s, "the process ended in the middle of a window"};
     throw PartnerFailed{s, fmt::format("no heartbeat for {} s (hung?)", timeout_s_)};
   }

@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 
+#include "cosim/errors.hpp"
 #include "segment.hpp"
 
 namespace coupler {
@@ -25,7 +26,9 @@ struct WindowReport {
 };
 
 /// A side failed: its own error message, or the coordinator's finding (dead, silent).
-struct PartnerFailed {
+struct PartnerFailed : cosim::RunError {
+  PartnerFailed(Side s, std::string m)
+      : cosim::RunError(std::string(side_name(s)) + ": " + m), side(s), message(std::move(m)) {}
   Side side;
   std::string message;
 };

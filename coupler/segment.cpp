@@ -85,6 +85,7 @@ Segment Segment::create(const std::string& name, std::uint32_t capacity) {
   std::memset(s.region_.get_address(), 0, bytes);
   s.header_ = new (s.region_.get_address()) Header();
   s.header_->capacity = capacity;
+  s.capacity_ = capacity;
   s.header_->segment_bytes = bytes;
   s.data_ = reinterpret_cast<double*>(static_cast<char*>(s.region_.get_address()) + kHeaderBytes);
   return s;
@@ -110,6 +111,7 @@ Segment Segment::attach(const std::string& name) {
         fmt::format("segment {}: protocol version {}, this program speaks {}", name, h.version, kProtocolVersion));
   if (h.capacity > (1u << 24) || segment_size(h.capacity) > real || h.segment_bytes != segment_size(h.capacity))
     throw cosim::RunError(fmt::format("segment {}: capacity {} does not fit its {} bytes", name, h.capacity, real));
+  s.capacity_ = h.capacity;
   s.data_ = reinterpret_cast<double*>(static_cast<char*>(s.region_.get_address()) + kHeaderBytes);
   return s;
 }
@@ -120,7 +122,8 @@ Segment::Segment(Segment&& o) noexcept
       shm_(std::move(o.shm_)),
       region_(std::move(o.region_)),
       header_(o.header_),
-      data_(o.data_) {
+      data_(o.data_),
+      capacity_(o.capacity_) {
   o.owner_ = false;
   o.header_ = nullptr;
   o.data_ = nullptr;
@@ -132,9 +135,8 @@ Segment::~Segment() {
 
 std::uint32_t Segment::panel_count() const {
   std::uint32_t n = header_->panel_count.load(std::memory_order_acquire);
-  if (n > header_->capacity)
-    throw cosim::RunError(fmt::format("segment {}: panel count {} exceeds its capacity {}", name_, n,
-                                      header_->capacity));
+  if (n > capacity_)
+    throw cosim::RunError(fmt::format("segment {}: panel count {} exceeds its capacity {}", name_, n, capacity_));
   return n;
 }
 

@@ -94,7 +94,8 @@ class Segment {
   Header& header() { return *header_; }
   const Header& header() const { return *header_; }
   const std::string& name() const { return name_; }
-  std::uint32_t capacity() const { return header_->capacity; }
+  /// The capacity checked when the segment was made or attached (never re-read from the header).
+  std::uint32_t capacity() const { return capacity_; }
   /// Panel count from the header, checked against the capacity (throws RunError if corrupt).
   std::uint32_t panel_count() const;
 
@@ -111,6 +112,7 @@ class Segment {
   boost::interprocess::mapped_region region_;
   Header* header_ = nullptr;
   double* data_ = nullptr;
+  std::uint32_t capacity_ = 0;
 };
 
 /// Wait on a semaphore: a bounded spin (a few microseconds), then blocking waits of `slice_ms`

@@ -1,6 +1,7 @@
 // The waiting policy of the transport: spin a little, then block in slices (segment.hpp).
 #pragma once
 #include <boost/date_time/posix_time/posix_time_types.hpp>
+#include <boost/interprocess/exceptions.hpp>
 
 namespace coupler {
 
@@ -12,7 +13,11 @@ bool wait_on(boost::interprocess::interprocess_semaphore& sem, KeepWaiting&& kee
     if (sem.try_wait()) return true;
   for (;;) {
     auto until = boost::posix_time::microsec_clock::universal_time() + boost::posix_time::milliseconds(slice_ms);
-    if (sem.timed_wait(until)) return true;
+    try {
+      if (sem.timed_wait(until)) return true;
+    } catch (const boost::interprocess::interprocess_exception&) {
+      // EINTR: a signal arrived (Ctrl-C, SIGTERM); keep_waiting() decides whether to go on.
+    }
     if (!keep_waiting()) return false;
   }
 }

@@ -30,6 +30,10 @@ Child spawn(const std::string& name, const std::string& exe, const std::vector<s
   argv.push_back(const_cast<char*>(exe.c_str()));
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  // Whoever started us may ignore SIGCHLD, which would make the children unwaitable.
+  signal(SIGCHLD, SIG_DFL);
+  // The children end with the coupler even if it is killed outright (cli_main reads this).
+  setenv("COSIM_PARENT_PID", std::to_string(getpid()).c_str(), 1);
   Child c{name, -1, 0, false};
   if (int rc = posix_spawn(&c.pid, exe.c_str(), nullptr, nullptr, argv.data(), environ); rc != 0)
     throw cosim::RunError(fmt::format("cannot start {}: {}", exe, std::strerror(rc)));
@@ -60,7 +64,11 @@ int supervise(std::vector<Child>& children, double grace_s) {
       if (!c.running) continue;
       int status = 0;
       pid_t r = waitpid(c.pid, &status, WNOHANG);
-      if (r == c.pid) {
+      if (r < 0) {  // not our child any more (ECHILD): it has ended and cannot be waited for
+        c.running = false;
+        c.status = 0x100;  // as "exit 1"
+        if (first_failed < 0) first_failed = static_cast<int>(i);
+      } else if (r == c.pid) {
         c.running = false;
         c.status = status;
         if (!succeeded(status) && first_failed < 0) first_failed = static_cast<int>(i);

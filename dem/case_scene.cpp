@@ -131,7 +131,7 @@ void read_dem_h5(const cosim::Case& c, const std::string& file, Scene& s) {
 
 void read_discs(const cosim::Case& c, Scene& s) {
   if (c.has("dem.particles")) {
-    const std::string file = c.resolve_path(c.text("dem.particles.file"));
+    const std::string file = c.path_of("dem.particles.file");
     if (file.size() > 3 && file.substr(file.size() - 3) == ".h5") {
       read_dem_h5(c, file, s);  // after read_walls: wall springs are matched by coordinates
       read_single_discs(c, s);
@@ -253,7 +253,7 @@ int read_body(const cosim::Case& b, Scene& s) {
   if (b.has("force_history")) set_history(b, b.table("force_history"), h);
   if (!b.text("force_file").empty()) {
     if (b.has("force_history")) b.fail("force_file", "give force_history or force_file, not both");
-    read_force_file(b, b.resolve_path(b.text("force_file")), h);
+    read_force_file(b, b.path_of("force_file"), h);
   }
   // place the members at their initial velocity (rigid motion)
   for (int m = B.first_member[id]; m < B.first_member[id] + B.member_count[id]; ++m) {

@@ -362,6 +362,7 @@ struct Case::Shared {
   struct Entry {
     KeyValue value;
     std::string where;
+    std::string dir;  // folder of the file the value was written in (relative paths)
   };
   std::map<std::string, Entry> values;       // instance path -> value
   std::map<std::string, std::string> present;  // sections present -> where
@@ -491,7 +492,10 @@ struct Loader {
         }
         out.counts[full] = i;
       } else if (const KeyDef* k = schema.find_key(form)) {
-        out.values[full] = {convert(*k, v, full), where_of(v)};
+        const std::string src = v.location().file_name();
+        const bool from_file = src.rfind("--set", 0) != 0 && src != "unknown file";
+        out.values[full] = {convert(*k, v, full), where_of(v),
+                            from_file ? std::filesystem::path(src).parent_path().string() : out.dir};
       } else {
         if (schema.find_section(form) && !v.is_table())
           fail(where_of(v), fmt::format("{} is a section: write [{}] and its keys below it", full, full));
@@ -521,7 +525,7 @@ struct Loader {
         std::string ipath = inst + k.path.substr(form.size());
         if (out.values.count(ipath)) continue;
         if (!std::holds_alternative<std::monostate>(k.fallback)) {
-          out.values[ipath] = {k.fallback, "default"};
+          out.values[ipath] = {k.fallback, "default", out.dir};
         } else if (k.required) {
           const std::string& w = out.present[inst];
           fail(w == "default" ? file : w,
@@ -549,6 +553,7 @@ std::vector<std::pair<std::string, long>> split_path(const std::string& key, con
       } catch (...) {
         throw InputError(fmt::format("{}: bad index in key '{}'", arg, key));
       }
+      if (index < 0) throw InputError(fmt::format("{}: index below 0 in key '{}'", arg, key));
       seg = seg.substr(0, b);
     }
     if (seg.empty()) throw InputError(fmt::format("{}: empty part in key '{}'", arg, key));
@@ -581,7 +586,9 @@ void apply_override(Value& root, const std::string& arg) {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const auto& [name, index] = parts[i];
     bool last = i + 1 == parts.size();
-    if (!node->is_table()) throw InputError(fmt::format("{}: '{}' is not a section", label, name));
+    if (!node->is_table())
+      throw InputError(fmt::format("{}: '{}' is a value, not a section that could hold '{}'", label,
+                                   i > 0 ? parts[i - 1].first : name, name));
     auto& table = node->as_table();
     if (last && index < 0) {
       table[name] = parse_override_value(text, label);
@@ -595,7 +602,11 @@ void apply_override(Value& root, const std::string& arg) {
       if (last) throw InputError(fmt::format("{}: give a key inside {}[{}]", label, name, index));
     } else {
       auto it = table.find(name);
-      if (it == table.end()) it = table.emplace(name, toml::table{}).first;
+      if (it == table.end()) {
+        // A new section: parsed from text, so that it carries the override as its location.
+        std::istringstream is("[" + bare_or_quoted(name) + "]\n");
+        it = table.emplace(name, toml::parse(is, label).at(name)).first;
+      }
       node = &it->second;
     }
   }
@@ -760,10 +771,12 @@ void Case::fail(const std::string& path, const std::string& message) const {
 const std::string& Case::text_after_overrides() const { return shared_->text; }
 const std::string& Case::file() const { return shared_->file; }
 
-std::string Case::resolve_path(const std::string& relative) const {
-  std::filesystem::path p(relative);
-  if (p.is_absolute() || shared_->dir.empty()) return p.string();
-  return (std::filesystem::path(shared_->dir) / p).string();
+std::string Case::path_of(const std::string& key) const {
+  const auto& e = entry(*this, key);
+  std::filesystem::path p(text(key));
+  const std::string& dir = e.where == "default" ? shared_->dir : e.dir;
+  if (p.is_absolute() || dir.empty()) return p.string();
+  return (std::filesystem::path(dir) / p).lexically_normal().string();
 }
 
 }  // namespace cosim

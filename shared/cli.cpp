@@ -2,6 +2,7 @@
 #include "cosim/cli.hpp"
 
 #include <fmt/format.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -16,9 +17,6 @@
 namespace cosim {
 
 namespace {
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-
 std::string clock_text(double s) {
   if (!(s >= 0) || s > 1e7) return "--";
   auto total = static_cast<long>(s + 0.5);
@@ -27,11 +25,6 @@ std::string clock_text(double s) {
   return fmt::format("{}h{:02}m", total / 3600, (total % 3600) / 60);
 }
 }  // namespace
-
-void check_interrupt() {
-  if (g_signal) throw Interrupted{static_cast<int>(g_signal)};
-}
-int interrupt_signal() { return static_cast<int>(g_signal); }
 
 int guarded_main(const char* program, const std::function<int()>& body) {
   try {
@@ -53,8 +46,13 @@ int guarded_main(const char* program, const std::function<int()>& body) {
 
 int cli_main(const std::string& program, const std::string& description, int argc, char** argv,
              const std::vector<Subcommand>& subcommands) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_signal_handlers();
+  // Started by the coupler: stop (SIGTERM, so files flush) if the coupler dies, even by SIGKILL.
+  const char* parent = std::getenv("COSIM_PARENT_PID");
+  if (parent && program != "coupler") {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (std::to_string(getppid()) != parent) raise(SIGTERM);  // it died before the prctl
+  }
   return guarded_main(program.c_str(), [&]() -> int {
     CLI::App app{description, program};
     app.require_subcommand(0, 1);

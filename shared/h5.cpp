@@ -97,6 +97,9 @@ File::File(const std::string& path, const std::string& case_text, double flush_i
   cfg.max_size = 64 * 1024 * 1024;
   cfg.min_size = 1024 * 1024;
   check(H5Pset_mdc_config(fapl, &cfg), "metadata cache config");
+  // No lock held on the file while it is written: a running case can be looked at (h5py,
+  // tools/plot_run.py) between flushes, which is when the file on disk is whole.
+  H5Pset_file_locking(fapl, false, true);
   id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   if (id_ < 0) throw RunError(fmt::format("{}: cannot create the HDF5 file (folder missing or not writable?)", path));
@@ -204,7 +207,9 @@ Series::Series(File* file, std::string group, std::vector<Column> columns)
     std::size_t row = 1;
     for (auto s : row_shape) row *= s;
     std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 4096 / std::max<std::size_t>(row, 1))};
-    for (auto s : row_shape) dims.push_back(s), maxdims.push_back(s), chunk.push_back(std::max<hsize_t>(s, 1));
+    // A zero-length dimension (no particles, no panels) cannot be chunked at its own size.
+    for (auto s : row_shape)
+      dims.push_back(s), maxdims.push_back(s == 0 ? H5S_UNLIMITED : s), chunk.push_back(std::max<hsize_t>(s, 1));
     hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
     hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
@@ -251,7 +256,16 @@ void Series::append(double t, std::initializer_list<std::span<const double>> col
 
 void Series::write_pending() {
   std::size_t n = pending_time_.size();
-  if (n == 0) return;
+  if (n == 0 || broken_) return;
+  // All columns are written before any buffer is cleared; a failure (a full disk) marks the series
+  // broken, so later flushes do not write columns out of step with `time`.
+  struct Broken {
+    bool& flag;
+    bool done = false;
+    ~Broken() {
+      if (!done) flag = true;
+    }
+  } guard{broken_};
   auto extend_write = [&](hid_t ds, const void* data, std::size_t row, hid_t mtype, const std::string& name) {
     hid_t space = H5Dget_space(ds);
     int rank = H5Sget_simple_extent_ndims(space);
@@ -282,10 +296,11 @@ void Series::write_pending() {
     } else {
       extend_write(ids_[c + 1], pending_[c].data(), row_size_[c], mem_type(ColumnType::Real), name);
     }
-    pending_[c].clear();
   }
+  for (auto& p : pending_) p.clear();
   written_ += n;
   pending_time_.clear();
+  guard.done = true;
 }
 
 // ---- reading ---------------------------------------------------------------------------------

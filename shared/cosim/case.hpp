@@ -133,8 +133,9 @@ class Case {
   /// The case text after overrides: what every output file stores as its `case` attribute.
   const std::string& text_after_overrides() const;
   const std::string& file() const;
-  /// Directory of the case file, for resolving relative paths such as dem.particles.file.
-  std::string resolve_path(const std::string& relative) const;
+  /// The text of a key naming a file (dem.particles.file), resolved relative to the folder of the
+  /// case file that wrote it (a base case's folder for a key from the base).
+  std::string path_of(const std::string& key) const;
 
   // Implementation detail, public for case.cpp only.
   struct Shared;

@@ -23,7 +23,9 @@ struct Interrupted {
   int signal;
 };
 
-/// Throws Interrupted once SIGINT or SIGTERM has arrived (handlers installed by cli_main).
+/// SIGINT and SIGTERM set a flag that the loops look at (cli_main installs the handlers).
+void install_signal_handlers();
+/// Throws Interrupted once SIGINT or SIGTERM has arrived.
 void check_interrupt();
 /// The signal received (0: none); for loops that must stop a partner before unwinding.
 int interrupt_signal();

@@ -55,9 +55,11 @@ struct DamBreakResult {
 };
 
 /// The dam break of cases/verification/dambreak.toml at a/(10 refine), front sampled every 0.01 s.
-inline DamBreakResult run_dambreak(int refine, double t_end = 0.42) {
+inline DamBreakResult run_dambreak(int refine, double t_end = 0.42, bool density_filter = false) {
   const double a = 0.146, g = 9.81;
-  Flume fl(case_config("cases/verification/dambreak.toml", {"flume.grid.refine=" + std::to_string(refine)}));
+  Config cfg = case_config("cases/verification/dambreak.toml", {"flume.grid.refine=" + std::to_string(refine)});
+  cfg.numerics.density_filter = density_filter;
+  Flume fl(cfg);
   DamBreakResult r;
   r.cells = fl.grid().cells();
   const double V0 = fl.water_volume();

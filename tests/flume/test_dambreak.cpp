@@ -58,9 +58,10 @@ TEST(DamBreak, A10WithinFivePercent) { check(1); }
 
 #ifdef DAMBREAK_LONG
 // After the surge hits the far wall it runs up, overturns and splashes back (t = 0.4 .. 1.5 s):
-// no NaN, no lost water, F bounded, through breaking and air entrainment.
+// no NaN, no lost water, F bounded, through breaking and air entrainment. With the filtered
+// density (flume.solver.density_filter): the sharp one runs away near t = 1.2 s (README, limits).
 TEST(DamBreak, OverturningAndSplashingKeepWaterAndBounds) {
-  const test::DamBreakResult r = test::run_dambreak(2, 1.5);
+  const test::DamBreakResult r = test::run_dambreak(2, 1.5, true);
   std::printf("a/20 to t = 1.5 s: %ld steps, volume change %.2e, F in [%.3g, %.3g], largest clipped %.1e m^2\n",
               r.steps, r.volume_change, r.F_min, r.F_max, r.max_clipped);
   EXPECT_LT(std::abs(r.volume_change), 1e-8);

@@ -36,17 +36,24 @@ TEST(Sloshing, PeriodWithinOnePercentOfLinearTheory) {
     if ((eta[n - 1] > 0) != (eta[n] > 0)) zc.push_back(t[n - 1] + (t[n] - t[n - 1]) * eta[n - 1] / (eta[n - 1] - eta[n]));
   ASSERT_GE(zc.size(), 4u);
   const double T_sim = 2 * (zc.back() - zc.front()) / double(zc.size() - 1);
-  // crest and trough magnitudes between crossings: log-linear fit of |extremum| against time
-  std::vector<double> te, ae;
+  // crests and troughs between crossings; heights crest - trough of consecutive pairs (the second-
+  // order standing wave lifts crests and troughs alike at the wall, heights cancel that), then a
+  // log-linear fit of the heights against time
+  std::vector<double> ext_t, ext;
   for (std::size_t m = 0; m + 1 < zc.size(); ++m) {
     double best = 0, tb = 0;
     for (std::size_t n = 0; n < t.size(); ++n)
-      if (t[n] > zc[m] && t[n] < zc[m + 1] && std::abs(eta[n]) > best) {
-        best = std::abs(eta[n]);
+      if (t[n] > zc[m] && t[n] < zc[m + 1] && std::abs(eta[n]) > std::abs(best)) {
+        best = eta[n];
         tb = t[n];
       }
-    te.push_back(tb);
-    ae.push_back(std::log(best));
+    ext_t.push_back(tb);
+    ext.push_back(best);
+  }
+  std::vector<double> te, ae;
+  for (std::size_t m = 0; m + 1 < ext.size(); ++m) {
+    te.push_back(0.5 * (ext_t[m] + ext_t[m + 1]));
+    ae.push_back(std::log(std::abs(ext[m] - ext[m + 1])));
   }
   double st = 0, sa = 0, stt = 0, sta = 0;
   const double m = double(te.size());

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "cosim/case.hpp"
 #include "cosim/errors.hpp"
@@ -181,6 +182,10 @@ TEST(CaseOverrides, ErrorsNameTheOverride) {
   EXPECT_NE(u.find("unknown key 'flume.grid.cfll' (did you mean 'flume.grid.cfl'?)"), std::string::npos) << u;
   std::string n = error_of(kGood, {"flume.grid.refine"});
   EXPECT_NE(n.find("expected KEY=VALUE"), std::string::npos) << n;
+  std::string sec = error_of(kGood, {"flme.grid.refine=2"});
+  EXPECT_NE(sec.find("--set flme.grid.refine=2: unknown key 'flme'"), std::string::npos) << sec;
+  std::string neg = error_of(kGood, {"flume.probe[-1].x=1"});
+  EXPECT_NE(neg.find("index below 0"), std::string::npos) << neg;
   std::string i = error_of(kGood, {"flume.probe[5].x=1"});
   EXPECT_NE(i.find("no [[probe]] number 5"), std::string::npos) << i;
 }
@@ -212,7 +217,7 @@ TEST(Schema, FullSchemaDescribesEveryKey) {
 
 TEST(CaseFile, StartsFromABaseCase) {
   namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / "cosim_test_base";
+  fs::path dir = fs::temp_directory_path() / ("cosim_test_base_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "base.toml") << kGood;
   std::ofstream(dir / "derived.toml") << "base = \"base.toml\"\n[flume.grid]\nrefine = 3\n\n[[flume.probe]]\nx = 9.0\n";
@@ -224,6 +229,15 @@ TEST(CaseFile, StartsFromABaseCase) {
   EXPECT_DOUBLE_EQ(c.item("flume.probe", 0).real("x"), 9.0);
   EXPECT_EQ(c.where("run.end_time"), (dir / "base.toml").string() + ":3");
   EXPECT_EQ(c.where("flume.grid.refine"), (dir / "derived.toml").string() + ":3");
+  // A file named in the base is found beside the base, wherever the derived case lives.
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "sub" / "far.toml") << "base = \"../base.toml\"\n[flume]\nnote = \"x.csv\"\n";
+  std::ofstream(dir / "noted.toml") << "[run]\nend_time = 1.0\n[flume]\nnote = \"data/x.csv\"\n";
+  std::ofstream(dir / "sub" / "on_noted.toml") << "base = \"../noted.toml\"\n";
+  EXPECT_EQ(cosim::load_case((dir / "sub" / "far.toml").string(), {}, test_schema()).path_of("flume.note"),
+            (dir / "sub" / "x.csv").string());
+  EXPECT_EQ(cosim::load_case((dir / "sub" / "on_noted.toml").string(), {}, test_schema()).path_of("flume.note"),
+            (dir / "data" / "x.csv").string());
   // The stored text stands alone: it loads without the base file.
   Case again = cosim::load_case_text(c.text_after_overrides(), "again.toml", {}, test_schema());
   EXPECT_EQ(again.integer("flume.grid.refine"), 3);

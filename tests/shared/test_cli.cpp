@@ -3,6 +3,7 @@
 // and checks the whole case before it starts anything.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -27,7 +28,7 @@ Result run(const std::string& args) {
 }
 
 std::string write_case(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / "cosim_test_cli";
+  fs::path dir = fs::temp_directory_path() / ("cosim_test_cli_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / name) << text;
   return (dir / name).string();

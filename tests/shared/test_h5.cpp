@@ -68,9 +68,15 @@ TEST(H5, RoundTripOfFixedDataAndSeries) {
 
 TEST(H5, KilledWriterLeavesAReadableFile) {
   const std::string path = scratch("killed.h5").string();
+  // The writer tells the test after each completed flush; the test kills it right after its 20th,
+  // while it is appending rows between flushes: the state the guarantee is about. (A kill inside
+  // a flush, a few milliseconds every flush interval, may lose that flush: README.)
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
   pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
+    close(pipefd[0]);
     // The writer: rows every 100 us, a flush every 20 ms of wall time, forever.
     cosim::h5::File f(path, "[run]\nend_time = 1e9\n", 0.02);
     std::vector<double> field(64 * 32);
@@ -83,12 +89,18 @@ TEST(H5, KilledWriterLeavesAReadableFile) {
         std::fill(field.begin(), field.end(), v);
         snaps.append(1e-3 * static_cast<double>(i), {field});
       }
-      f.maybe_flush();
+      if (f.maybe_flush()) {
+        char b = 1;
+        if (write(pipefd[1], &b, 1) != 1) _exit(3);
+      }
       std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  close(pipefd[1]);
+  char b;
+  for (int flushes = 0; flushes < 20; ++flushes) ASSERT_EQ(read(pipefd[0], &b, 1), 1);
   kill(pid, SIGKILL);
+  close(pipefd[0]);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));

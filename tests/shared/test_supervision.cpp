@@ -124,13 +124,27 @@ void expect_readable(const fs::path& run) {
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
+/// Rows of a series in a file being written (0 while it cannot be read: not flushed yet, or a
+/// flush in progress).
+std::size_t rows(const fs::path& file, const std::string& dataset) {
+  try {
+    std::vector<std::uint64_t> shape;
+    return cosim::h5::read(file.string(), dataset, &shape).size();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+/// Wait until both children run and both files hold flushed rows.
 void wait_for_children(const Coupled& c) {
-  auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while ((child_named(c.pid, "flume") < 0 || child_named(c.pid, "dem") < 0 ||
-          !fs::exists(c.dir / "run" / "dem.h5") || !fs::exists(c.dir / "run" / "flume.h5")) &&
-         std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // some steps and a flush or two
+  auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < until) {
+    if (child_named(c.pid, "flume") > 0 && child_named(c.pid, "dem") > 0 &&
+        rows(c.dir / "run" / "flume.h5", "/diagnostics/time") > 0 && rows(c.dir / "run" / "dem.h5", "/caisson/time") > 0)
+      return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ADD_FAILURE() << "the children did not start writing within 60 s";
 }
 
 }  // namespace
@@ -151,6 +165,7 @@ TEST(Supervision, SigtermStopsBothAndFlushes) {
   Coupled c = start("term");
   wait_for_children(c);
   pid_t flume = child_named(c.pid, "flume");
+  ASSERT_GT(flume, 0);
   kill(c.pid, SIGTERM);
   EXPECT_EQ(wait_exit(c.pid, 30), 143);
   EXPECT_NE(kill(flume, 0), 0) << "the flume outlived the run";
