@@ -42,6 +42,7 @@ Config config_from_case(const cosim::Case& c) {
   n.dt_max = c.real("flume.time.dt_max");
   n.dt_growth = c.real("flume.time.dt_growth");
   n.dt_fixed = c.real("flume.time.dt");
+  n.dt_min = c.real("flume.time.dt_min");
   n.poisson_solver = c.text("flume.solver.poisson");
   n.poisson_tol = c.real("flume.solver.tolerance");
   n.poisson_max_iter = int(c.integer("flume.solver.max_iterations"));

@@ -126,6 +126,29 @@ double Flume::limit_dt() {
     which = int(it - lim.begin());
   }
   if (!(dt > 0) || !std::isfinite(dt)) throw cosim::RunError("no stable time step at t = " + std::to_string(t_) + " s");
+  if (n.dt_fixed <= 0 && dt < n.dt_min) {
+    // say where: the fastest face
+    double umax = 0, xm = 0, ym = 0;
+    for (int j = 0; j < grid_.ny; ++j)
+      for (int i = 0; i <= grid_.nx; ++i)
+        if (std::abs(f_.u[grid_.fx(i, j)]) > umax) {
+          umax = std::abs(f_.u[grid_.fx(i, j)]);
+          xm = grid_.xf[i];
+          ym = grid_.yc[j];
+        }
+    for (int j = 0; j <= grid_.ny; ++j)
+      for (int i = 0; i < grid_.nx; ++i)
+        if (std::abs(f_.v[grid_.fy(i, j)]) > umax) {
+          umax = std::abs(f_.v[grid_.fy(i, j)]);
+          xm = grid_.xc[i];
+          ym = grid_.yf[j];
+        }
+    std::ostringstream m;
+    m << "t = " << t_ << " s: dt " << dt << " s (set by " << limit_names_[std::size_t(which)]
+      << ") fell below flume.time.dt_min = " << n.dt_min << " s; fastest face |u| = " << umax << " m/s at x = " << xm
+      << " m, y = " << ym << " m: a runaway, not a flow (violent splashing: try flume.solver.density_filter = true)";
+    throw cosim::RunError(m.str());
+  }
   dt_prev_ = dt;
   first_ = false;
   if (next_stop_ > t_ && t_ + dt > next_stop_ - 1e-12 * std::max(1.0, next_stop_)) {

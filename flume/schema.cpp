@@ -19,6 +19,8 @@ void declare_flume_keys(Schema& s) {
   s.real("flume.time.dt_max", 0.01, "s", Range::positive(), "Largest time step (adaptive dt).");
   s.real("flume.time.dt_growth", 1.1, "-", Range::closed(1.0, 2.0),
          "Largest ratio of a time step to the one before (adaptive dt).");
+  s.real("flume.time.dt_min", 1e-6, "s", Range::positive(),
+         "An adaptive time step below this stops the run with the place of the fastest face (a runaway).");
   s.real("flume.time.dt", 0.0, "s", Range::non_negative(),
          "Fixed time step; 0: adaptive. A fixed step above a stability limit is refused with that limit.");
 
@@ -71,10 +73,10 @@ void declare_flume_keys(Schema& s) {
   s.real("flume.solver.tolerance", 1e-10, "-", Range::open(0.0, 1e-2),
          "Relative residual of the pressure solve; tight, or the water volume drifts.");
   s.integer("flume.solver.max_iterations", 500, "-", Range::closed(1, 100000), "Iterations before the run fails.");
-  s.boolean("flume.solver.density_filter", true,
+  s.boolean("flume.solver.density_filter", false,
             "Density and viscosity from F smoothed over 3 x 3 cells (weights 1-2-1 per axis), as Gerris's filtered "
-            "density: without it the one-fluid step at a density ratio of 1000 runs away in splashing flow (air "
-            "faces beside water parcels); false: sharp, from F itself. Still water stays at rest either way.");
+            "density. Keeps violent splashing running (the sharp one-fluid step can run away there, air faces beside "
+            "water parcels) but adds about 1 % of wave height per 10 s to a standing wave; false: sharp, from F.");
   s.integer("flume.solver.threads", 1, "-", Range::closed(0, 256),
             "OpenMP threads; 0: OMP_NUM_THREADS or all cores. 1 by default: in a coupled run the DEM has the other "
             "core, and threads that wait on a busy core cost more than they gain.");
