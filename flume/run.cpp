@@ -187,6 +187,7 @@ int run_case(const cosim::RunOptions& o) {
   output.probes(fl);
   next_probes = dt_probes;
   while (fl.time() < t_end - eps) {
+    cosim::check_interrupt();  // Ctrl-C / SIGTERM: unwind, so flume.h5 is flushed
     double stop = std::min(t_end, next_fields);
     if (dt_probes > 0) stop = std::min(stop, next_probes);
     fl.stop_at(stop);

@@ -167,7 +167,8 @@ TEST(Supervision, SigtermStopsBothAndFlushes) {
   pid_t flume = child_named(c.pid, "flume");
   ASSERT_GT(flume, 0);
   kill(c.pid, SIGTERM);
-  EXPECT_EQ(wait_exit(c.pid, 30), 143);
+  // Well inside the coupler's 10 s grace before SIGKILL: both solvers stop on SIGTERM themselves.
+  EXPECT_EQ(wait_exit(c.pid, 8), 143);
   EXPECT_NE(kill(flume, 0), 0) << "the flume outlived the run";
   expect_readable(c.dir / "run");
 }
@@ -176,6 +177,6 @@ TEST(Supervision, CtrlCStopsBothAndFlushes) {
   Coupled c = start("int");
   wait_for_children(c);
   kill(c.pid, SIGINT);
-  EXPECT_EQ(wait_exit(c.pid, 30), 130);
+  EXPECT_EQ(wait_exit(c.pid, 8), 130);
   expect_readable(c.dir / "run");
 }
