@@ -45,6 +45,9 @@ class Output {
     file_.write("/grid/xf", g.xf, {}, "m");
     file_.write("/grid/yf", g.yf, {}, "m");
     const std::vector<std::uint64_t> shape{std::uint64_t(g.ny), std::uint64_t(g.nx)};
+    // Open volume fraction of each cell (1 fluid, 0 solid, between: the bed and structures cut
+    // into partial cells), so that pictures draw the solids as the solver sees them.
+    file_.write("/grid/open", fl.apertures().Vc, shape, "-");
     fields_ = &file_.series("/fields", {{"F", shape, cosim::h5::ColumnType::Real, "-"},
                                         {"u", shape, cosim::h5::ColumnType::Real, "m/s"},
                                         {"v", shape, cosim::h5::ColumnType::Real, "m/s"},

@@ -90,8 +90,11 @@ def draw_state(ax, flume, dem, xlim=None):
         t = flume['/fields/time'][-1]
         ax.pcolormesh(xf, yf, F, cmap='Blues', vmin=0, vmax=1.2, shading='flat')
         if '/grid/open' in flume:
-            solid = np.ma.masked_less(1.0 - flume['/grid/open'][()], 0.5)
-            ax.pcolormesh(xf, yf, solid, cmap='Greys', vmin=0, vmax=1.6, shading='flat')
+            # grey laid over the water with the cell's solid fraction as its opacity: partial
+            # cells (the cut slope) blend, as the solver sees them
+            solid = 1.0 - flume['/grid/open'][()]
+            ax.pcolormesh(xf, yf, np.ones_like(solid), cmap=matplotlib.colors.ListedColormap(['#606060']),
+                          alpha=np.clip(solid, 0.0, 1.0), shading='flat')
     if dem is not None and '/particles/state' in dem and dem['/particles/state'].shape[0] > 0:
         st = dem['/particles/state'][-1]
         shape = dem['/particles/shape'][()]
