@@ -2,6 +2,8 @@
 // section 4 (grid, fields, probes, diagnostics every step) with its XDMF sidecar; a fixed dt
 // above a stability limit exits 2 naming the key and the limit.
 #include <gtest/gtest.h>
+
+#include "../common/run_command.hpp"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -12,20 +14,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = cosim::test::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(COSIM_BIN_DIR) + "/flume " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& args) { return cosim::test::run_command(std::string(COSIM_BIN_DIR) + "/flume " + args); }
 
 const std::string kCase = std::string(COSIM_SOURCE_DIR) + "/cases/verification/dambreak.toml";
 }  // namespace

@@ -2,6 +2,8 @@
 // file, line and key; --help and schema exit 0. Run against the coupler executable, which loads
 // and checks the whole case before it starts anything.
 #include <gtest/gtest.h>
+
+#include "../common/run_command.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,20 +14,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = cosim::test::CommandResult;
 
-Result run(const std::string& args) {
-  std::string cmd = std::string(COSIM_BIN_DIR) + "/coupler " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& args) { return cosim::test::run_command(std::string(COSIM_BIN_DIR) + "/coupler " + args); }
 
 std::string write_case(const std::string& name, const std::string& text) {
   fs::path dir = fs::temp_directory_path() / ("cosim_test_cli_" + std::to_string(getpid()));
