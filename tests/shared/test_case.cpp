@@ -260,3 +260,26 @@ TEST(CaseFile, StartsFromABaseCase) {
         << e.what();
   }
 }
+
+// Every committed case loads against the full schema, and its text after an override loads again
+// to the same text: no case drifts from the schema, and the written-out form is stable.
+TEST(CaseFile, EveryCommittedCaseLoadsAndRoundTrips) {
+  namespace fs = std::filesystem;
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(COSIM_SOURCE_DIR) + "/cases")) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().string());
+    ++n;
+    Case c = cosim::load_case(e.path().string(), {});
+    Case o = cosim::load_case(e.path().string(), {"run.end_time=0.5"});
+    EXPECT_DOUBLE_EQ(o.real("run.end_time"), 0.5);
+    auto body = [](const std::string& t) { return t.substr(t.find('\n') + 1); };  // past the header comment
+    Case again = cosim::load_case_text(o.text_after_overrides(), e.path().string(), {"run.end_time=0.5"});
+    EXPECT_EQ(body(again.text_after_overrides()), body(o.text_after_overrides()));
+    for (const char* array : {"flume.probe", "flume.obstacle", "dem.body", "dem.pair", "dem.wall", "dem.disc"})
+      EXPECT_EQ(again.count(array), c.count(array)) << array;
+  }
+  // The paper's two, hydrostatic, dam break, sloshing, restitution, incline, sliding block, packing;
+  // forced oscillation, regular waves, piston and wall pressure come with the wave and caisson work.
+  EXPECT_GE(n, 9);
+}
