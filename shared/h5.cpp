@@ -37,6 +37,18 @@ void check(herr_t rc, const std::string& what) {
   if (rc < 0) h5fail(what);
 }
 
+/// An HDF5 identifier closed when it goes out of scope, also when an error is thrown.
+struct Id {
+  hid_t id = -1;
+  explicit Id(hid_t i) : id(i) {}
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  ~Id() {
+    if (id >= 0) H5Idec_ref(id);
+  }
+  operator hid_t() const { return id; }
+};
+
 /// Quiet the library's own error stack printing; we report errors ourselves.
 struct SilenceOnce {
   SilenceOnce() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
@@ -44,17 +56,14 @@ struct SilenceOnce {
 void silence() { static SilenceOnce once; }
 
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {
-  hid_t type = check(H5Tcopy(H5T_C_S1), "string type");
+  Id type(check(H5Tcopy(H5T_C_S1), "string type"));
   H5Tset_size(type, H5T_VARIABLE);
   H5Tset_cset(type, H5T_CSET_UTF8);
-  hid_t space = H5Screate(H5S_SCALAR);
+  Id space(H5Screate(H5S_SCALAR));
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  hid_t attr = check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  Id attr(check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name));
   const char* p = value.c_str();
   check(H5Awrite(attr, type, &p), "write attribute " + name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
 }
 
 hid_t mem_type(ColumnType t) { return t == ColumnType::Int ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE; }
@@ -143,13 +152,11 @@ void write_fixed(File& f, const std::string& path, const void* data, std::size_t
   std::vector<hsize_t> dims(shape.begin(), shape.end());
   hid_t g = f.ensure_group(group_of(path));
   std::string name = path.substr(path.rfind('/') + 1);
-  hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   if (H5Lexists(g, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(g, name.c_str(), H5P_DEFAULT);
-  hid_t ds = check(H5Dcreate2(g, name.c_str(), ftype, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path);
+  Id ds(check(H5Dcreate2(g, name.c_str(), ftype, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), path));
   if (n > 0) check(H5Dwrite(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + path);
   if (!unit.empty()) write_string_attribute(ds, "unit", unit);
-  H5Dclose(ds);
-  H5Sclose(space);
 }
 }  // namespace
 
@@ -163,20 +170,16 @@ void File::write(const std::string& path, std::span<const std::int64_t> data, st
 }
 
 void File::attribute(const std::string& object, const std::string& name, const std::string& value) {
-  hid_t obj = check(H5Oopen(id_, object.c_str(), H5P_DEFAULT), "open " + object);
+  Id obj(check(H5Oopen(id_, object.c_str(), H5P_DEFAULT), "open " + object));
   write_string_attribute(obj, name, value);
-  H5Oclose(obj);
 }
 
 void File::attribute(const std::string& object, const std::string& name, double value) {
-  hid_t obj = check(H5Oopen(id_, object.c_str(), H5P_DEFAULT), "open " + object);
-  hid_t space = H5Screate(H5S_SCALAR);
+  Id obj(check(H5Oopen(id_, object.c_str(), H5P_DEFAULT), "open " + object));
+  Id space(H5Screate(H5S_SCALAR));
   if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
-  hid_t attr = check(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), name);
-  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Oclose(obj);
+  Id attr(check(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), name));
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
 }
 
 Series& File::series(const std::string& group, std::vector<Column> columns) {
@@ -210,8 +213,8 @@ Series::Series(File* file, std::string group, std::vector<Column> columns)
     // A zero-length dimension (no particles, no panels) cannot be chunked at its own size.
     for (auto s : row_shape)
       dims.push_back(s), maxdims.push_back(s == 0 ? H5S_UNLIMITED : s), chunk.push_back(std::max<hsize_t>(s, 1));
-    hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
-    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()));
+    Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
     H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
     // Field snapshots and particle states are large and compress well (F is mostly 0 or 1):
     // byte shuffle + deflate level 1, a few ms per snapshot. Chunks are written only at flush,
@@ -224,10 +227,8 @@ Series::Series(File* file, std::string group, std::vector<Column> columns)
       h5fail(fmt::format("{}/{} written twice", group_, name));
     hid_t ds = check(H5Dcreate2(g, name.c_str(), file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                      group_ + "/" + name);
+    ids_.push_back(ds);  // closed by ~Series
     if (!unit.empty()) write_string_attribute(ds, "unit", unit);
-    H5Pclose(dcpl);
-    H5Sclose(space);
-    ids_.push_back(ds);
     return row;
   };
   create("time", {}, ColumnType::Real, "s");
@@ -267,23 +268,22 @@ void Series::write_pending() {
     }
   } guard{broken_};
   auto extend_write = [&](hid_t ds, const void* data, std::size_t row, hid_t mtype, const std::string& name) {
-    hid_t space = H5Dget_space(ds);
-    int rank = H5Sget_simple_extent_ndims(space);
-    std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-    H5Sclose(space);
+    std::vector<hsize_t> dims;
+    {
+      Id space(check(H5Dget_space(ds), "space of " + name));
+      dims.resize(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+      H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    }
     std::vector<hsize_t> grown = dims;
     grown[0] = written_ + n;
     check(H5Dset_extent(ds, grown.data()), "extend " + name);
-    hid_t fspace = H5Dget_space(ds);
+    Id fspace(check(H5Dget_space(ds), "space of " + name));
     std::vector<hsize_t> start(dims.size(), 0), count = grown;
     start[0] = written_;
     count[0] = n;
     H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-    hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+    Id mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
     check(H5Dwrite(ds, mtype, mspace, fspace, H5P_DEFAULT, data), "write " + name);
-    H5Sclose(mspace);
-    H5Sclose(fspace);
     (void)row;
   };
   extend_write(ids_[0], pending_time_.data(), 1, H5T_NATIVE_DOUBLE, group_ + "/time");
