@@ -42,6 +42,8 @@ class Endpoint {
   void finish_window(double proposed_dt, double seconds, std::uint32_t substeps = 0);
   /// Report a failure: the coordinator stops the run and names this side and the message.
   void fail(const std::string& message, int code = 1);
+  /// The coordinator declares a side hung after its heartbeat timeout without a beat. Waits beat
+  /// by themselves; a solver whose window can take longer than the timeout beats from its step loop.
   void heartbeat();
   RunState state() const;
   std::uint32_t panel_count() const { return panel_count_; }
