@@ -135,8 +135,6 @@ bool is_table_array(const Value& v) {
          std::all_of(v.as_array().begin(), v.as_array().end(), [](const Value& e) { return e.is_table(); });
 }
 
-std::string inline_text(const Value& v);
-
 std::string inline_text(const Value& v) {
   switch (v.type()) {
     case toml::value_t::boolean: return v.as_boolean() ? "true" : "false";
@@ -201,7 +199,7 @@ void write_table(std::ostringstream& os, const toml::table& t, const std::string
       for (const auto& e : v->as_array()) {
         os << "\n[[" << sub << "]]\n";
         const auto& et = e.as_table();
-        // Sub-tables of an array item are written as headers below it.
+        // Scalars of an array item first, then its sub-tables as inline tables (valid TOML).
         for (const auto& [ek, ev] : ordered(et))
           if (!ev->is_table() && !is_table_array(*ev)) os << bare_or_quoted(ek) << " = " << inline_text(*ev) << "\n";
         for (const auto& [ek, ev] : ordered(et))

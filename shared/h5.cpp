@@ -267,7 +267,7 @@ void Series::write_pending() {
       if (!done) flag = true;
     }
   } guard{broken_};
-  auto extend_write = [&](hid_t ds, const void* data, std::size_t row, hid_t mtype, const std::string& name) {
+  auto extend_write = [&](hid_t ds, const void* data, hid_t mtype, const std::string& name) {
     std::vector<hsize_t> dims;
     {
       Id space(check(H5Dget_space(ds), "space of " + name));
@@ -284,17 +284,16 @@ void Series::write_pending() {
     H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
     Id mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
     check(H5Dwrite(ds, mtype, mspace, fspace, H5P_DEFAULT, data), "write " + name);
-    (void)row;
   };
-  extend_write(ids_[0], pending_time_.data(), 1, H5T_NATIVE_DOUBLE, group_ + "/time");
+  extend_write(ids_[0], pending_time_.data(), H5T_NATIVE_DOUBLE, group_ + "/time");
   for (std::size_t c = 0; c < columns_.size(); ++c) {
     const std::string name = group_ + "/" + columns_[c].name;
     if (columns_[c].type == ColumnType::Int) {
       std::vector<std::int64_t> ints(pending_[c].size());
       for (std::size_t k = 0; k < ints.size(); ++k) ints[k] = std::llround(pending_[c][k]);
-      extend_write(ids_[c + 1], ints.data(), row_size_[c], mem_type(ColumnType::Int), name);
+      extend_write(ids_[c + 1], ints.data(), mem_type(ColumnType::Int), name);
     } else {
-      extend_write(ids_[c + 1], pending_[c].data(), row_size_[c], mem_type(ColumnType::Real), name);
+      extend_write(ids_[c + 1], pending_[c].data(), mem_type(ColumnType::Real), name);
     }
   }
   for (auto& p : pending_) p.clear();
