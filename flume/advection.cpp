@@ -44,6 +44,7 @@ constexpr double kOnePhase = 2.0;
 class Advection final : public MomentumTerm {
  public:
   const char* name() const override { return "cfl"; }
+  bool scaled_in_pores() const override { return false; }
 
   double max_dt(const Flume& fl) const override {
     const double co = fl.courant_rate();  // Courant number per unit dt

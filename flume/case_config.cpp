@@ -184,6 +184,21 @@ Config config_from_case(const cosim::Case& c) {
   for (std::size_t k = 0; k < c.count("flume.obstacle"); ++k) {
     cfg.obstacles.push_back(obstacle_polygon(c.item("flume.obstacle", k), ex, ey));
   }
+  for (std::size_t k = 0; k < c.count("flume.porous"); ++k) {
+    const cosim::Case z = c.item("flume.porous", k);
+    PorousZone pz;
+    pz.polygon = obstacle_polygon(z, ex, ey);
+    pz.porosity = z.real("porosity");
+    pz.diameter = z.real("diameter");
+    pz.inertia = z.real("inertia");
+    pz.law = z.text("law");
+    pz.alpha = z.real("alpha");
+    pz.beta = z.real("beta");
+    pz.kc = z.real("kc");
+    if (pz.law == "engelund" && z.given("kc"))
+      z.fail("kc", "the Keulegan-Carpenter term is van Gent's (law = \"van-gent\"); engelund has none");
+    cfg.porous.push_back(pz);
+  }
   // A gauge measures open water at the still level: not inside a structure, not in the bed. Without
   // a still level (flume.still_level or flume.initial.level: a dam break's boxes of water) there is
   // none to look at, and the gauges measure from y = 0.

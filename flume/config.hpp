@@ -69,6 +69,21 @@ struct DampingZone {
   double x0 = 0, x1 = 0, strength = 0;
 };
 
+/// A porous zone (a rubble mound, a filter layer): a polygon of stones with porosity n and a
+/// representative diameter D. It reduces the open fractions of the cells and faces it covers
+/// (open = clear + n porous, the FAVOR fractions), adds inertia lambda = n + (1 - n) C_M and a
+/// Forchheimer resistance on the filter velocity U = n u (flume/porous.hpp).
+struct PorousZone {
+  Polygon polygon;
+  double porosity = 0.44;        // n (-)
+  double diameter = 0.0153;      // D50 (m)
+  double inertia = 1.2;          // C_M of lambda = n + (1 - n) C_M (CADMAS-SURF's form)
+  std::string law = "van-gent";  // van-gent | engelund
+  double alpha = 1000;           // linear coefficient of the law (-)
+  double beta = 1.1;             // quadratic coefficient of the law (-)
+  double kc = 0;                 // van Gent's Keulegan-Carpenter number in (1 + 7.5 / KC); 0: steady flow (factor 1)
+};
+
 struct Numerics {
   double cfl = 0.5;            // per-direction Courant number limit (<= 0.5 keeps 0 <= F <= 1)
   double dt_initial = 1e-4;    // s, first step
@@ -98,6 +113,7 @@ struct Config {
   InitialWater water_init;
   std::vector<double> bed_x, bed_y;  // bed profile, piecewise linear (m); empty: flat bottom of the grid
   std::vector<Polygon> obstacles;
+  std::vector<PorousZone> porous;  // empty: no porous model is constructed
   Numerics numerics;
 };
 

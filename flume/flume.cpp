@@ -27,6 +27,13 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   if (!cfg_.bed_x.empty())
     solids.push_back(bed_polygon(cfg_.bed_x, cfg_.bed_y, grid_.xf.front(), grid_.xf.back(), grid_.yf.front()));
   ap_ = cut_cells(grid_, solids);
+  if (!cfg_.porous.empty()) {
+    try {
+      porous_ = std::make_unique<Porous>(grid_, cfg_.porous, solids, cfg_.water.nu, ap_);
+    } catch (const std::invalid_argument& e) {
+      throw cosim::InputError(e.what());
+    }
+  }
   // Faces on the sides of the domain are closed unless the side is open; a wall is a boundary
   // kind, not an aperture, so only the velocity there is fixed (below).
   const int nx = grid_.nx, ny = grid_.ny;
@@ -101,6 +108,7 @@ void Flume::step() {
   const double dt = limit_dt();
   log_.max_courant = courant_rate() * dt;
   for (auto& b : sides_) b->begin_step(*this, t_, dt);
+  if (porous_) porous_->begin_step(f_.u, f_.v, dt);
   advect_vof(dt);
   mass_fluxes(dt);
   update_properties();
@@ -315,13 +323,30 @@ void Flume::predict(double dt) {
   const long cells = grid_.cells();
   for_span(long(au_.size()), cells, [&](long k0, long k1) { std::fill(au_.begin() + k0, au_.begin() + k1, 0.0); });
   for_span(long(av_.size()), cells, [&](long k0, long k1) { std::fill(av_.begin() + k0, av_.begin() + k1, 0.0); });
-  for (const auto& t : terms_) t->add(*this, au_, av_);
+  if (!porous_) {
+    for (const auto& t : terms_) t->add(*this, au_, av_);
+  } else {
+    // the terms scaled by gamma / lambda in the pores apart (porous.hpp); the sum is the same outside
+    au_rest_.assign(au_.size(), 0.0);
+    av_rest_.assign(av_.size(), 0.0);
+    for (const auto& t : terms_)
+      if (t->scaled_in_pores())
+        t->add(*this, au_rest_, av_rest_);
+      else
+        t->add(*this, au_, av_);
+    for (std::size_t k = 0; k < au_.size(); ++k) au_[k] += au_rest_[k];
+    for (std::size_t k = 0; k < av_.size(); ++k) av_[k] += av_rest_[k];
+  }
   for_span(long(f_.u.size()), cells, [&](long k0, long k1) {
     for (long k = k0; k < k1; ++k) f_.u[k] += dt * au_[k];
   });
   for_span(long(f_.v.size()), cells, [&](long k0, long k1) {
     for (long k = k0; k < k1; ++k) f_.v[k] += dt * av_[k];
   });
+  if (porous_) {
+    porous_->predict(f_.u, au_rest_, dt, true);
+    porous_->predict(f_.v, av_rest_, dt, false);
+  }
   apply_velocity_boundaries(f_.u, f_.v);
 }
 
@@ -347,13 +372,16 @@ void Flume::project(double dt) {
   const bool open_b = sides_[kBottom]->fixes_pressure(), open_t = sides_[kTop]->fixes_pressure();
   // Each cell gathers its four faces (rows independent): k_f = A len / (rho_f d) couples it to
   // the neighbour, or to p = 0 outside an open side; b = the net inflow of u*.
+  // in a porous zone the correction's gradient carries beta = s / (1 + dt R) (porous.hpp)
+  const double* bx = porous_ ? porous_->beta_x().data() : nullptr;
+  const double* by = porous_ ? porous_->beta_y().data() : nullptr;
   auto kx = [&](int i, int j) {
     const int k = g.fx(i, j);
-    return ap_.Ax[k] * g.dy[j] / (f_.rho_u[k] * g.dxu[i]);
+    return ap_.Ax[k] * g.dy[j] * (bx ? bx[k] : 1.0) / (f_.rho_u[k] * g.dxu[i]);
   };
   auto ky = [&](int i, int j) {
     const int k = g.fy(i, j);
-    return ap_.Ay[k] * g.dx[i] / (f_.rho_v[k] * g.dyv[j]);
+    return ap_.Ay[k] * g.dx[i] * (by ? by[k] : 1.0) / (f_.rho_v[k] * g.dyv[j]);
   };
   for_rows(ny, long(nx) * ny, [&](int j) {
     for (int i = 0; i < nx; ++i) {
@@ -401,6 +429,8 @@ void Flume::correct(double dt) {
   const int nx = g.nx, ny = g.ny;
   const auto& p = f_.p;
   const long cells = long(nx) * ny;
+  const double* bx = porous_ ? porous_->beta_x().data() : nullptr;
+  const double* by = porous_ ? porous_->beta_y().data() : nullptr;
   for_rows(ny, cells, [&](int j) {
     for (int i = 0; i <= nx; ++i) {
       const int k = g.fx(i, j);
@@ -415,7 +445,7 @@ void Flume::correct(double dt) {
       } else {
         continue;
       }
-      f_.u[k] -= dt * (pr - pl) / (f_.rho_u[k] * g.dxu[i]);
+      f_.u[k] -= dt * (bx ? bx[k] : 1.0) * (pr - pl) / (f_.rho_u[k] * g.dxu[i]);
     }
   });
   for_rows(ny + 1, cells, [&](int j) {
@@ -432,7 +462,7 @@ void Flume::correct(double dt) {
       } else {
         continue;
       }
-      f_.v[k] -= dt * (pt - pb) / (f_.rho_v[k] * g.dyv[j]);
+      f_.v[k] -= dt * (by ? by[k] : 1.0) * (pt - pb) / (f_.rho_v[k] * g.dyv[j]);
     }
   });
 }

@@ -23,6 +23,7 @@
 #include "fields.hpp"
 #include "grid.hpp"
 #include "poisson.hpp"
+#include "porous.hpp"
 #include "terms.hpp"
 #include "vof.hpp"
 
@@ -65,6 +66,8 @@ class Flume {
   }
   const Apertures& apertures() const { return ap_; }
   const Config& config() const { return cfg_; }
+  /// The porous zones; nullptr when the case has none (then no porous code runs).
+  const Porous* porous() const { return porous_.get(); }
   const Boundary& side(Side s) const { return *sides_[s]; }
   /// Water that has entered through the sides since the start (m^2 per unit width): the volume
   /// budget is water_volume() = initial volume + inflow_total() + clipped volume, to round-off.
@@ -130,7 +133,9 @@ class Flume {
   double inflow_total_ = 0;
   PoissonSolver poisson_;
   Stencil A_;
+  std::unique_ptr<Porous> porous_;
   std::vector<double> au_, av_, b_, Ff_;
+  std::vector<double> au_rest_, av_rest_;  // with porous zones: the terms scaled in the pores
   std::vector<double> mx_, my_, vu_, vv_;
   std::vector<unsigned char> filter_plain_;  // cells whose 3 x 3 neighbourhood is open: the filter's fast path
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;

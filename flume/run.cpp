@@ -51,6 +51,8 @@ class Output {
     // Open volume fraction of each cell (1 fluid, 0 solid, between: the bed and structures cut
     // into partial cells), so that pictures draw the solids as the solver sees them.
     file_.write("/grid/open", fl.apertures().Vc, shape, "-");
+    // Porosity of each cell (1 clear, n in a porous zone): the mound in the pictures.
+    if (fl.porous()) file_.write("/grid/porosity", fl.porous()->cell_porosity(), shape, "-");
     fields_ = &file_.series("/fields", {{"F", shape, cosim::h5::ColumnType::Real, "-"},
                                         {"u", shape, cosim::h5::ColumnType::Real, "m/s"},
                                         {"v", shape, cosim::h5::ColumnType::Real, "m/s"},
@@ -90,8 +92,10 @@ class Output {
   /// The sidecar lists the snapshots flushed so far, so a killed run's flume.xmf opens.
   void write_xdmf(const Flume& fl) {
     const std::filesystem::path p(path_);
-    cosim::xdmf::write_rect_fields(p.parent_path() / (p.stem().string() + ".xmf"), p.filename().string(),
-                                   std::size_t(fl.grid().nx), std::size_t(fl.grid().ny), times_, {"F", "u", "v", "p"});
+    cosim::xdmf::write_rect_fields(
+        p.parent_path() / (p.stem().string() + ".xmf"), p.filename().string(), std::size_t(fl.grid().nx),
+        std::size_t(fl.grid().ny), times_, {"F", "u", "v", "p"},
+        fl.porous() ? std::vector<std::string>{"open", "porosity"} : std::vector<std::string>{"open"});
   }
 
   void probes(const Flume& fl) {
@@ -181,20 +185,28 @@ int run_case(const cosim::RunOptions& o) {
     const std::string m = e.what();
     if (m.rfind("fixed dt", 0) == 0) c.fail("flume.time.dt", m);
     if (m.rfind("flume.wave: ", 0) == 0) c.fail("flume.wave.height", m.substr(12));
+    if (m.rfind("flume.porous[", 0) == 0) {
+      const std::size_t close = m.find(']');
+      c.fail(m.substr(0, close + 1) + ".polygon", m.substr(close + 2));
+    }
     throw cosim::InputError(c.file() + ": " + m);
   }
   Flume& fl = *made;
   const Grid& g = fl.grid();
   const double t_end = c.real("run.end_time");
-  long open_cells = 0, cut_cells = 0;
-  for (double v : fl.apertures().Vc) {
+  long open_cells = 0, cut_cells = 0, porous_cells = 0;
+  for (std::size_t c = 0; c < fl.apertures().Vc.size(); ++c) {
+    const double v = fl.apertures().Vc[c];
+    const bool porous = fl.porous() && fl.porous()->cell_porosity()[c] < 1;
     open_cells += v > 0;
-    cut_cells += v > 0 && v < 1;
+    porous_cells += v > 0 && porous;
+    cut_cells += v > 0 && v < 1 && !porous;
   }
-  log(fmt::format("grid {} x {} = {} cells ({} partial, {} solid), dx {:.4g}..{:.4g} m, dy {:.4g}..{:.4g} m", g.nx,
-                  g.ny, g.cells(), cut_cells, g.cells() - open_cells, *std::min_element(g.dx.begin(), g.dx.end()),
-                  *std::max_element(g.dx.begin(), g.dx.end()), *std::min_element(g.dy.begin(), g.dy.end()),
-                  *std::max_element(g.dy.begin(), g.dy.end())));
+  const std::string porous_text = fl.porous() ? fmt::format(", {} porous", porous_cells) : std::string();
+  log(fmt::format("grid {} x {} = {} cells ({} partial{}, {} solid), dx {:.4g}..{:.4g} m, dy {:.4g}..{:.4g} m", g.nx,
+                  g.ny, g.cells(), cut_cells, porous_text, g.cells() - open_cells,
+                  *std::min_element(g.dx.begin(), g.dx.end()), *std::max_element(g.dx.begin(), g.dx.end()),
+                  *std::min_element(g.dy.begin(), g.dy.end()), *std::max_element(g.dy.begin(), g.dy.end())));
   // A jump in spacing where two blocks meet reflects waves: a warning (printed even with --quiet).
   for (const char* axis : {"x", "y"}) {
     const auto& b = axis[0] == 'x' ? cfg.grid.x : cfg.grid.y;

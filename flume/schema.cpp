@@ -135,6 +135,30 @@ void declare_flume_keys(Schema& s) {
   s.table_array("flume.obstacle", "A solid polygon (a structure) cut into partial cells. Obstacles must not overlap.");
   s.table("flume.obstacle[].polygon", 2, "m", Range::any(), "Vertices [x, y] of the polygon, in order.");
 
+  s.table_array(
+      "flume.porous",
+      "A porous zone (a rubble mound, a filter layer): a polygon of stones cut into the cells' and faces' open "
+      "fractions (open = clear + porosity x porous), with CADMAS-SURF's inertia and a Forchheimer resistance "
+      "(README: porous zones). Zones must not overlap each other or a solid.");
+  s.table("flume.porous[].polygon", 2, "m", Range::any(), "Vertices [x, y] of the zone's outline, in order.");
+  s.real("flume.porous[].porosity", 0.44, "-", Range::open(0.0, 1.0),
+         "Porosity n, the pore fraction of the zone's volume (the paper's mound: 0.44).");
+  s.real("flume.porous[].diameter", 0.0153, "m", Range::positive(),
+         "Representative stone diameter D50 of the resistance law (the paper's mound: 0.0153 m).");
+  s.real("flume.porous[].inertia", 1.2, "-", Range::closed(0.0, 10.0),
+         "C_M of the inertia lambda = n + (1 - n) C_M (CADMAS-SURF's form; the paper: 1.2). In the Darcy-velocity "
+         "form it is gamma_p of the added mass C_m = gamma_p (1 - n) / n (0.34 in the porous dam-break studies).");
+  s.option("flume.porous[].law", "van-gent", {"van-gent", "engelund"},
+           "Forchheimer resistance -(1/rho) dp/dx = a U + b |U| U on the filter velocity U = n u: van-gent (1995) a = "
+           "alpha (1-n)^2/n^3 nu/D^2, b = beta (1 + 7.5/KC) (1-n)/n^3 /D; engelund (1953) a = alpha (1-n)^3/n^2 "
+           "nu/D^2, b = beta (1-n)/n^3 /D (REFERENCES: waves2Foam's manual).");
+  s.real("flume.porous[].alpha", 500.0, "-", Range::non_negative(),
+         "Linear coefficient alpha of the law. 500 with beta 2 (van-gent): the porous dam break of crushed rock "
+         "(Jensen et al. 2014; porousInterIsoFoam's tutorial), and what the Lin (1998) dam break gives here (README).");
+  s.real("flume.porous[].beta", 2.0, "-", Range::non_negative(), "Quadratic coefficient beta of the law.");
+  s.real("flume.porous[].kc", 0.0, "-", Range::non_negative(),
+         "van-gent: the Keulegan-Carpenter number of the oscillatory term (1 + 7.5/KC); 0: steady flow, factor 1.");
+
   s.table_array("flume.probe",
                 "A wave gauge: surface elevation eta(t) from the water in the columns either side of x, "
                 "interpolated linearly between their centres.");

@@ -23,6 +23,9 @@ class MomentumTerm {
   virtual const char* name() const = 0;
   /// Largest stable dt for this term in the current state (s); infinity when it sets no limit.
   virtual double max_dt(const Flume&) const { return std::numeric_limits<double>::infinity(); }
+  /// Whether the term is scaled by gamma / lambda in a porous zone (flume/porous.hpp): all but
+  /// advection, whose inertia is the lambda on both sides of the equation.
+  virtual bool scaled_in_pores() const { return true; }
   /// Add this term's acceleration (m/s^2) at every x-face to au and every y-face to av.
   virtual void add(const Flume& f, std::vector<double>& au, std::vector<double>& av) = 0;
 };

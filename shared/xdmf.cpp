@@ -46,7 +46,8 @@ void write_atomically(const std::string& path, const std::string& text) {
 }  // namespace
 
 void write_rect_fields(const std::string& xmf_path, const std::string& h5_name, std::size_t nx, std::size_t ny,
-                       const std::vector<double>& times, const std::vector<std::string>& fields) {
+                       const std::vector<double>& times, const std::vector<std::string>& fields,
+                       const std::vector<std::string>& statics) {
   std::string x = fmt::format(
       "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n"
       "  <Grid Name=\"fields\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
@@ -61,6 +62,11 @@ void write_rect_fields(const std::string& xmf_path, const std::string& h5_name, 
       x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n        ", f);
       x += slab(fmt::format("{} {}", ny, nx), {i, 0, 0}, {1, ny, nx}, fmt::format("{} {} {}", ns, ny, nx),
                 h5_name + ":/fields/" + f);
+      x += "\n    </Attribute>\n";
+    }
+    for (const auto& f : statics) {
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Cell\">\n      ", f);
+      x += hdf_item(fmt::format("{} {}", ny, nx), h5_name + ":/grid/" + f);
       x += "\n    </Attribute>\n";
     }
     x += "   </Grid>\n";

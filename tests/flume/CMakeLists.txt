@@ -96,3 +96,11 @@ cosim_add_test(NAME flume_irregular_waves SOURCES test_irregular_waves.cpp LIBS 
 target_compile_definitions(flume_irregular_waves PRIVATE IRREGULAR_T_END=250.0)
 # The [flume.wave] keys of the solitary and irregular inputs, a faulty t,eta file.
 cosim_add_test(NAME flume_wave_input_case SOURCES test_wave_input_case.cpp LIBS flume_case LABELS unit TIMEOUT 120)
+
+# Porous zones: the Forchheimer law through a porous column (steady and accelerating), the exact
+# cut of a mound and still water in it, overlaps refused.
+cosim_add_test(NAME flume_porous SOURCES test_porous.cpp LIBS flume_core LABELS unit TIMEOUT 120)
+# The porous dam breaks of Lin (1998) and Liu et al. (1999) against their measured surfaces.
+add_test(NAME flume_porous_dambreak COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_porous_dambreak.sh ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/porous_dambreak)
+set_tests_properties(flume_porous_dambreak PROPERTIES LABELS quick TIMEOUT 300)

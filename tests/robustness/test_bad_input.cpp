@@ -323,7 +323,7 @@ std::vector<BadInput> classes() {
        .sets = {"flume.probe[4].x=35.0"},
        .code = kBad,
        .fragments = {"--set flume.probe[4].x=35.0: flume.probe[4].x = 35.0: the gauge is inside the structure "
-                     "flume.obstacle[1] (",
+                     "flume.obstacle[0] (",
                      "at the still level y = 0.7 m"}},
       {.name = "grid_too_large",  // refused before anything is allocated (450 bytes a cell)
        .exe = "flume",
@@ -404,6 +404,23 @@ std::vector<BadInput> classes() {
        .text = on_dambreak("[[flume.obstacle]]\npolygon = [[0.3, 0.0], [0.4, 0.05], [0.5, 0.1]]\n"),
        .code = kBad,
        .fragments = {"flume.obstacle[0].polygon", "zero area: the vertices lie on one line"}},
+      {.name = "porous_porosity_above_one",
+       .exe = "flume",
+       .text = on_dambreak("[[flume.porous]]\npolygon = [[0.3, 0.0], [0.5, 0.0], [0.5, 0.1]]\nporosity = 1.2\n"),
+       .code = kBad,
+       .fragments = {"case.toml:6:", "flume.porous[0].porosity", "1.2"}},
+      {.name = "porous_overlaps_obstacle",
+       .exe = "flume",
+       .text = on_dambreak("[[flume.obstacle]]\npolygon = [[0.4, 0.0], [0.6, 0.0], [0.6, 0.2]]\n"
+                           "[[flume.porous]]\npolygon = [[0.3, 0.0], [0.5, 0.0], [0.5, 0.1], [0.3, 0.1]]\n"),
+       .code = kBad,
+       .fragments = {"case.toml:7: flume.porous[0].polygon", "overlaps a solid in the cell"}},
+      {.name = "porous_kc_with_engelund",
+       .exe = "flume",
+       .text = on_dambreak(
+           "[[flume.porous]]\npolygon = [[0.3, 0.0], [0.5, 0.0], [0.5, 0.1]]\nlaw = \"engelund\"\nkc = 20.0\n"),
+       .code = kBad,
+       .fragments = {"case.toml:7: flume.porous[0].kc", "van Gent"}},
       {.name = "obstacle_repeated_vertex",
        .exe = "flume",
        .text = on_dambreak("[[flume.obstacle]]\npolygon = [[0.3, 0.0], [0.4, 0.0], [0.4, 0.0], [0.35, 0.1]]\n"),
