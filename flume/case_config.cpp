@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cosim/case.hpp"
+#include "cosim/columns.hpp"
 #include "flume.hpp"
 #include "flume/waves/time_series.hpp"
 #include "run.hpp"
@@ -199,6 +200,52 @@ Config config_from_case(const cosim::Case& c) {
       z.fail("kc", "the Keulegan-Carpenter term is van Gent's (law = \"van-gent\"); engelund has none");
     cfg.porous.push_back(pz);
   }
+  if (c.has("flume.caisson")) {
+    const cosim::Case k = c.section("flume.caisson");
+    CaissonSpec& cs = cfg.caisson;
+    cs.present = true;
+    cs.polygon = obstacle_polygon(k, ex, ey);
+    if (k.has("cog")) {
+      const auto& g = k.reals("cog");
+      if (g.size() != 2) k.fail("cog", "give [x, y]");
+      cs.has_cog = true;
+      cs.cog = {g[0], g[1]};
+    }
+    cs.motion = k.text("motion");
+    cs.u_max = k.real("u_max");
+    cs.v_max = k.real("v_max");
+    cs.max_displacement = k.real("max_displacement");
+    cs.stop_on_displacement = k.flag("stop_on_displacement");
+    if (cs.motion == "sine") {
+      if (!k.has("period")) k.fail("motion", "a sine motion needs flume.caisson.period");
+      cs.period = k.real("period");
+      if (cs.u_max == 0 && cs.v_max == 0) k.fail("u_max", "a sine motion needs u_max or v_max (m/s)");
+    } else {
+      for (const char* key : {"u_max", "v_max", "period"})
+        if (k.given(key)) k.fail(key, fmt::format("used by motion = \"sine\" only (motion is \"{}\")", cs.motion));
+    }
+    if ((cs.motion == "series") != k.has("file"))
+      k.fail(cs.motion == "series" ? "motion" : "file",
+             cs.motion == "series" ? "a series motion needs flume.caisson.file (rows t,u,v,omega)"
+                                   : "a file is the input of motion = \"series\"");
+    if (cs.motion == "series") {
+      std::vector<std::vector<double>> rows;
+      try {
+        rows = cosim::read_columns(k.path_of("file"), "t,u,v,omega", 4);
+      } catch (const std::invalid_argument& e) {
+        k.fail("file", e.what());
+      }
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        if (r > 0 && !(rows[r][0] > rows[r - 1][0]))
+          k.fail("file", fmt::format("{}: row {}: t = {:g} s does not follow {:g} s: times must increase",
+                                     k.path_of("file"), r + 1, rows[r][0], rows[r - 1][0]));
+        cs.series_t.push_back(rows[r][0]);
+        cs.series_u.push_back(rows[r][1]);
+        cs.series_v.push_back(rows[r][2]);
+        cs.series_omega.push_back(rows[r][3]);
+      }
+    }
+  }
   // A gauge measures open water at the still level: not inside a structure, not in the bed. Without
   // a still level (flume.still_level or flume.initial.level: a dam break's boxes of water) there is
   // none to look at, and the gauges measure from y = 0.
@@ -216,6 +263,10 @@ Config config_from_case(const cosim::Case& c) {
         p.fail("x", fmt::format("the gauge is inside the structure flume.obstacle[{}] ({}) at the still level "
                                 "y = {:g} m: no water to measure there; place it in open water",
                                 o, c.where(fmt::format("flume.obstacle[{}].polygon", o)), still));
+    if (cfg.caisson.present && inside(cfg.caisson.polygon, x, still))
+      p.fail("x", fmt::format("the gauge is inside the caisson ({}) at the still level y = {:g} m: no water to "
+                              "measure there; place it in open water",
+                              c.where("flume.caisson.polygon"), still));
     const double bed = bed_height(cfg, x, ey.lo);
     if (!cfg.bed_x.empty() && bed > still + 1e-9 * std::max(1.0, std::abs(still)))
       p.fail("x", fmt::format("the gauge is in the bed: the bed is at y = {:g} m there, above the still level "

@@ -84,6 +84,21 @@ struct PorousZone {
   double kc = 0;                 // van Gent's Keulegan-Carpenter number in (1 + 7.5 / KC); 0: steady flow (factor 1)
 };
 
+/// The caisson: a named solid whose wet faces are the coupling's panels (flume/caisson.hpp).
+/// motion: fixed | sine (u = u_max sin(2 pi t / period), v = v_max sin(...)) | series (t, u, v,
+/// omega samples, linear in time) | coupled (the DEM's, through the coupler).
+struct CaissonSpec {
+  bool present = false;
+  Polygon polygon;
+  bool has_cog = false;
+  std::array<double, 2> cog{0, 0};  // m; default the outline's centroid
+  std::string motion = "fixed";
+  double u_max = 0, v_max = 0, period = 0;
+  std::vector<double> series_t, series_u, series_v, series_omega;
+  double max_displacement = 0.5;  // warn when the displacement passes this fraction of the smallest cell
+  bool stop_on_displacement = false;
+};
+
 struct Numerics {
   double cfl = 0.5;            // per-direction Courant number limit (<= 0.5 keeps 0 <= F <= 1)
   double dt_initial = 1e-4;    // s, first step
@@ -114,6 +129,7 @@ struct Config {
   std::vector<double> bed_x, bed_y;  // bed profile, piecewise linear (m); empty: flat bottom of the grid
   std::vector<Polygon> obstacles;
   std::vector<PorousZone> porous;  // empty: no porous model is constructed
+  CaissonSpec caisson;
   Numerics numerics;
 };
 

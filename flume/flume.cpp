@@ -24,6 +24,7 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   set_thread_count(cfg_.numerics.threads);
   grid_ = make_grid(cfg_.grid);
   std::vector<Polygon> solids = cfg_.obstacles;
+  if (cfg_.caisson.present) solids.push_back(cfg_.caisson.polygon);
   if (!cfg_.bed_x.empty())
     solids.push_back(bed_polygon(cfg_.bed_x, cfg_.bed_y, grid_.xf.front(), grid_.xf.back(), grid_.yf.front()));
   ap_ = cut_cells(grid_, solids);
@@ -32,6 +33,13 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
       porous_ = std::make_unique<Porous>(grid_, cfg_.porous, solids, cfg_.water.nu, ap_);
     } catch (const std::invalid_argument& e) {
       throw cosim::InputError(e.what());
+    }
+  }
+  if (cfg_.caisson.present) {
+    try {
+      caisson_ = std::make_unique<Caisson>(grid_, ap_, cfg_.caisson);
+    } catch (const std::invalid_argument& e) {
+      throw cosim::InputError(std::string("flume.caisson: ") + e.what());
     }
   }
   // Faces on the sides of the domain are closed unless the side is open; a wall is a boundary
@@ -64,6 +72,11 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
           "the {} side ({}) lets water in and out, but no side is open: in a closed domain of incompressible water and "
           "air that cannot happen (set flume.boundary.top = \"open\")",
           side_name(b->faces().side), b->kind()));
+
+  if (caisson_ && cfg_.caisson.motion != "fixed" && !fixed_pressure)
+    throw cosim::InputError(
+        "flume.caisson: a moving caisson displaces water and air, which a closed domain of incompressible fluids "
+        "cannot take (set flume.boundary.top = \"open\")");
 
   terms_.push_back(make_advection());
   terms_.push_back(make_viscosity());
@@ -113,6 +126,7 @@ void Flume::step() {
   mass_fluxes(dt);
   update_properties();
   predict(dt);
+  update_sources(t_ + dt);
   project(dt);
   correct(dt);
   courant_rate_ = -1;  // new velocities
@@ -204,6 +218,64 @@ void Flume::advect_vof(double dt) {
   for (int i = 0; i < grid_.nx; ++i) in += phy[grid_.fy(i, 0)] - phy[grid_.fy(i, grid_.ny)];
   log_.inflow = in;
   inflow_total_ += in;
+  // The water the last step's volume sources add now: the sweeps' dilation term in those cells,
+  // c dt (net outflow of u^n), with c = F > 1/2 at the start of the step (Weymouth & Yue). The
+  // pressure solve leaves a divergence of its tolerance times |b| in the other cells, whose
+  // dilation water is booked apart (StepLog::divergence), so that the budget closes to round-off.
+  double src = 0;
+  if (!src_cell_.empty()) {
+    const auto& ind = vof_->indicator();
+    const Grid& g = grid_;
+    auto water = [&](int c) {
+      if (!ind[std::size_t(c)]) return 0.0;
+      const int i = c % g.nx, j = c / g.nx;
+      const int w = g.fx(i, j), e = g.fx(i + 1, j), s = g.fy(i, j), n = g.fy(i, j + 1);
+      return dt * ((ap_.Ax[e] * f_.u[e] - ap_.Ax[w] * f_.u[w]) * g.dy[j] +
+                   (ap_.Ay[n] * f_.v[n] - ap_.Ay[s] * f_.v[s]) * g.dx[i]);
+    };
+    double all = sum_rows(g.ny, g.cells(), [&](int j) {
+      double r = 0;
+      for (int c = j * g.nx, c1 = c + g.nx; c < c1; ++c)
+        if (ap_.Vc[std::size_t(c)] > 0) r += water(c);
+      return r;
+    });
+    for (int c : src_cell_) src += water(c);
+    log_.divergence = all - src;
+    divergence_total_ += all - src;
+  }
+  log_.source = src;
+  source_total_ += src;
+}
+
+// The caisson's walls as volume sources for the step ending at t_next: a panel whose wall moves
+// into the fluid at w . n puts w . n L (m^2/s) into the cell beside it (the net-flux mechanism;
+// a later internal wave source adds its cells here).
+void Flume::update_sources(double t_next) {
+  src_cell_.clear();
+  src_rate_.clear();
+  if (!caisson_ || cfg_.caisson.motion == "fixed") return;
+  if (cfg_.caisson.motion != "coupled") caisson_vel_ = caisson_->velocity(t_next);
+  caisson_->normal_velocity(caisson_vel_, panel_wn_);
+  const auto& panels = caisson_->panels();
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    src_cell_.push_back(panels[k].cell);
+    src_rate_.push_back(panel_wn_[k] * panels[k].length);
+  }
+}
+
+void Flume::panel_pressures(std::vector<double>& out) const {
+  if (!caisson_) {
+    out.clear();
+    return;
+  }
+  std::array<double, 2> acc{0, 0};
+  if (cfg_.caisson.motion == "coupled") {
+    acc = {caisson_acc_[0], caisson_acc_[1]};
+  } else if (cfg_.caisson.motion != "fixed") {
+    const auto a = caisson_->acceleration(t_);
+    acc = {a[0], a[1]};
+  }
+  caisson_->pressures(f_.p, f_.rho, cfg_.gravity, acc, out);
 }
 
 void Flume::mass_fluxes(double dt) {
@@ -403,11 +475,22 @@ void Flume::project(double dt) {
     fixed_level = (open_l && ap_.Ax[g.fx(0, j)] > 0) || (open_r && ap_.Ax[g.fx(nx, j)] > 0);
   for (int i = 0; i < nx && !fixed_level; ++i)
     fixed_level = (open_b && ap_.Ay[g.fy(i, 0)] > 0) || (open_t && ap_.Ay[g.fy(i, ny)] > 0);
+  // the volume sources: the cell's net outflow is to be their rate
+  double net_source = 0;
+  for (std::size_t m = 0; m < src_cell_.size(); ++m) {
+    b_[std::size_t(src_cell_[m])] += src_rate_[m];
+    net_source += src_rate_[m];
+  }
   // b = -div(u*)/dt: the cell's net inflow over dt
   for_span(long(b_.size()), long(nx) * ny, [&](long k0, long k1) {
     for (long k = k0; k < k1; ++k) b_[k] /= dt;
   });
   A_.singular = !fixed_level;
+  if (A_.singular && std::abs(net_source) > 1e-12)
+    throw cosim::RunError(fmt::format(
+        "t = {:.6g} s: the volume sources put {:.3g} m^2/s into a closed domain, where incompressible water and air "
+        "cannot take it (the pressure equation has no solution; open a side)",
+        t_, net_source));
   SolveStats st;
   try {
     st = poisson_.solve(A_, b_, f_.p, cfg_.numerics.poisson_tol, cfg_.numerics.poisson_max_iter);

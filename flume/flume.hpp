@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "boundary.hpp"
+#include "caisson.hpp"
 #include "config.hpp"
 #include "favor.hpp"
 #include "fields.hpp"
@@ -43,6 +44,8 @@ struct StepLog {
   double wall_seconds = 0;        // the whole step
   double vof_clipped = 0;         // water volume added (+) or removed (-) by clipping F to [0, 1] (m^2)
   double inflow = 0;              // water that entered through the sides in this step (m^2; out: -)
+  double source = 0;              // water the volume sources added in this step (m^2; a moving caisson)
+  double divergence = 0;          // with sources: the water the solve's residual divergence added elsewhere (m^2)
   int limit = 0;                  // index into limit_names(): the term that set dt
 };
 
@@ -68,9 +71,25 @@ class Flume {
   const Config& config() const { return cfg_; }
   /// The porous zones; nullptr when the case has none (then no porous code runs).
   const Porous* porous() const { return porous_.get(); }
+  /// The caisson; nullptr when the case has none.
+  const Caisson* caisson() const { return caisson_.get(); }
+  /// Pressure on the caisson's panels now (Pa, gauge), and their force (Fx, Fy, M about the CoG).
+  void panel_pressures(std::vector<double>& out) const;
+  /// The caisson's rigid motion (u, v, omega about its CoG) and its acceleration, for a caisson
+  /// moved from outside (coupled); a prescribed one moves by its own keys.
+  void set_caisson_motion(const std::array<double, 3>& velocity, const std::array<double, 3>& acceleration) {
+    caisson_vel_ = velocity;
+    caisson_acc_ = acceleration;
+  }
+  /// Water the volume sources (the moving caisson's walls) have added since the start (m^2).
+  double source_total() const { return source_total_; }
+  /// With sources: the water the pressure solve's residual divergence (its tolerance times the
+  /// sources' right-hand side) added in the other cells since the start (m^2).
+  double divergence_total() const { return divergence_total_; }
   const Boundary& side(Side s) const { return *sides_[s]; }
   /// Water that has entered through the sides since the start (m^2 per unit width): the volume
-  /// budget is water_volume() = initial volume + inflow_total() + clipped volume, to round-off.
+  /// budget is water_volume() = initial volume + inflow_total() + source_total() +
+  /// divergence_total() + clipped volume, to round-off.
   double inflow_total() const { return inflow_total_; }
   /// Names of the dt limits, in the order of StepLog::limit.
   const std::vector<std::string>& limit_names() const { return limit_names_; }
@@ -134,6 +153,15 @@ class Flume {
   PoissonSolver poisson_;
   Stencil A_;
   std::unique_ptr<Porous> porous_;
+  std::unique_ptr<Caisson> caisson_;
+  std::array<double, 3> caisson_vel_{0, 0, 0}, caisson_acc_{0, 0, 0};
+  // Volume sources of this step (m^2/s into the cell; the net-flux mechanism): b += rate / dt in
+  // the pressure equation, and the VOF's dilation term adds their water.
+  std::vector<int> src_cell_;
+  std::vector<double> src_rate_;
+  double source_total_ = 0, divergence_total_ = 0;
+  std::vector<double> panel_wn_;
+  void update_sources(double t_next);
   std::vector<double> au_, av_, b_, Ff_;
   std::vector<double> au_rest_, av_rest_;  // with porous zones: the terms scaled in the pores
   std::vector<double> mx_, my_, vu_, vv_;

@@ -62,6 +62,17 @@ class Output {
       probes_ = &file_.series("/probes", {{"eta", {std::uint64_t(probe_x_.size())}, cosim::h5::ColumnType::Real, "m"}});
       eta_.resize(probe_x_.size());
     }
+    if (const Caisson* cs = fl.caisson()) {
+      // the panels (DESIGN.md section 2): x, y, nx, ny, length; their pressure and force per row
+      const auto& P = cs->panels();
+      std::vector<double> rows;
+      for (const Panel& q : P) rows.insert(rows.end(), {q.x, q.y, q.nx, q.ny, q.length});
+      file_.write("/interface/panels", rows, {std::uint64_t(P.size()), 5}, "m");
+      file_.write("/interface/cog", std::vector<double>{cs->cog()[0], cs->cog()[1]}, {}, "m");
+      interface_ =
+          &file_.series("/interface", {{"pressure", {std::uint64_t(P.size())}, cosim::h5::ColumnType::Real, "Pa"},
+                                       {"force", {3}, cosim::h5::ColumnType::Real, "N/m"}});
+    }
     using cosim::h5::ColumnType;
     diag_ = &file_.series("/diagnostics", {{"dt", {}, ColumnType::Real, "s"},
                                            {"volume", {}, ColumnType::Real, "m^2"},
@@ -72,6 +83,7 @@ class Output {
                                            {"wall_seconds", {}, ColumnType::Real, "s"},
                                            {"vof_clipped", {}, ColumnType::Real, "m^2"},
                                            {"inflow", {}, ColumnType::Real, "m^2"},
+                                           {"source", {}, ColumnType::Real, "m^2"},
                                            {"limit", {}, ColumnType::Int, ""}});
     std::string names;
     for (std::size_t k = 0; k < fl.limit_names().size(); ++k)
@@ -104,9 +116,18 @@ class Output {
     probes_->append(fl.time(), {eta_});
   }
 
+  /// One row of /interface: the panels' pressure and their force (Fx, Fy, M about the CoG).
+  std::array<double, 3> interface(const Flume& fl) {
+    if (!interface_) return {0, 0, 0};
+    fl.panel_pressures(panel_p_);
+    const auto F = fl.caisson()->force(panel_p_);
+    interface_->append(fl.time(), {panel_p_, std::span<const double>(F.data(), 3)});
+    return F;
+  }
+
   void diagnostics(const Flume& fl) {
     const StepLog& s = fl.last();
-    const double row[10] = {s.dt,
+    const double row[11] = {s.dt,
                             s.volume,
                             s.max_courant,
                             double(s.poisson_iterations),
@@ -115,9 +136,10 @@ class Output {
                             s.wall_seconds,
                             s.vof_clipped,
                             s.inflow,
+                            s.source,
                             double(s.limit)};
     auto col = [&](int k) { return std::span<const double>(row + k, 1); };
-    diag_->append(s.t, {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8), col(9)});
+    diag_->append(s.t, {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8), col(9), col(10)});
     if (file_.maybe_flush()) write_xdmf(fl);
   }
 
@@ -133,7 +155,8 @@ class Output {
   cosim::h5::Series* fields_ = nullptr;
   cosim::h5::Series* probes_ = nullptr;
   cosim::h5::Series* diag_ = nullptr;
-  std::vector<double> probe_x_, eta_, uc_, vc_, times_;
+  cosim::h5::Series* interface_ = nullptr;
+  std::vector<double> probe_x_, eta_, uc_, vc_, times_, panel_p_;
   double still_;
 };
 
@@ -185,6 +208,7 @@ int run_case(const cosim::RunOptions& o) {
     const std::string m = e.what();
     if (m.rfind("fixed dt", 0) == 0) c.fail("flume.time.dt", m);
     if (m.rfind("flume.wave: ", 0) == 0) c.fail("flume.wave.height", m.substr(12));
+    if (m.rfind("flume.caisson: ", 0) == 0) c.fail("flume.caisson.polygon", m.substr(15));
     if (m.rfind("flume.porous[", 0) == 0) {
       const std::size_t close = m.find(']');
       c.fail(m.substr(0, close + 1) + ".polygon", m.substr(close + 2));
@@ -237,7 +261,41 @@ int run_case(const cosim::RunOptions& o) {
 
   const double dt_fields = c.real("flume.output.fields_interval");
   const double dt_probes = c.real("flume.output.probe_interval");
-  double next_fields = 0, next_probes = 0;
+  const double dt_iface = c.real("flume.output.interface_interval");
+  double next_fields = 0, next_probes = 0, next_iface = 0;
+  // The small-displacement check: the caisson keeps its cells, so its displacement is to stay a
+  // fraction of the smallest cell beside it.
+  const Caisson* cs = fl.caisson();
+  double cell_min = 0;
+  bool displacement_warned = false;
+  if (cs) {
+    cell_min = INFINITY;
+    for (const Panel& q : cs->panels()) cell_min = std::min(cell_min, 2 * q.delta);
+    log(
+        fmt::format("caisson: {} panels ({} front, {} bottom, {} back, {} top), centre of gravity ({:g}, {:g}) m, "
+                    "motion {}",
+                    cs->panels().size(),
+                    std::count_if(cs->panels().begin(), cs->panels().end(), [](const Panel& q) { return q.nx < 0; }),
+                    std::count_if(cs->panels().begin(), cs->panels().end(), [](const Panel& q) { return q.ny < 0; }),
+                    std::count_if(cs->panels().begin(), cs->panels().end(), [](const Panel& q) { return q.nx > 0; }),
+                    std::count_if(cs->panels().begin(), cs->panels().end(), [](const Panel& q) { return q.ny > 0; }),
+                    cs->cog()[0], cs->cog()[1], cfg.caisson.motion));
+  }
+  auto check_displacement = [&] {
+    if (!cs || !cs->moves() || displacement_warned || cfg.caisson.motion == "coupled") return;
+    const auto d = cs->displacement(fl.time());
+    const double moved = std::hypot(d[0], d[1]), limit = cfg.caisson.max_displacement * cell_min;
+    if (moved <= limit) return;
+    const std::string m = fmt::format(
+        "t = {:.6g} s: the caisson has moved {:.4g} m ({:.3g} of the smallest cell beside it, {:.4g} m), past "
+        "flume.caisson.max_displacement = {:g}: the flume keeps it in its cells (small displacements), so its walls "
+        "are "
+        "{:.4g} m from where they would be",
+        fl.time(), moved, moved / cell_min, cell_min, cfg.caisson.max_displacement, moved);
+    if (cfg.caisson.stop_on_displacement) throw cosim::RunError(m + " (flume.caisson.stop_on_displacement)");
+    cosim::log_line(kProgram, false, "warning: " + m + "; warned once");
+    displacement_warned = true;
+  };
   const double eps = 1e-9 * std::max(1.0, t_end);
   auto due = [&](double next) { return fl.time() >= next - eps; };
 
@@ -256,10 +314,13 @@ int run_case(const cosim::RunOptions& o) {
   next_fields = dt_fields;
   output.probes(fl);
   next_probes = dt_probes;
+  output.interface(fl);
+  next_iface = dt_iface;
   while (fl.time() < t_end - eps) {
     cosim::check_interrupt();  // Ctrl-C / SIGTERM: unwind, so flume.h5 is flushed
     double stop = std::min(t_end, next_fields);
     if (dt_probes > 0) stop = std::min(stop, next_probes);
+    if (cs && dt_iface > 0) stop = std::min(stop, next_iface);
     fl.stop_at(stop);
     fl.step();
     const StepLog& s = fl.last();
@@ -280,6 +341,11 @@ int run_case(const cosim::RunOptions& o) {
       output.probes(fl);
       while (dt_probes > 0 && due(next_probes)) next_probes += dt_probes;
     }
+    if (cs && (dt_iface == 0 || due(next_iface))) {
+      output.interface(fl);
+      while (dt_iface > 0 && due(next_iface)) next_iface += dt_iface;
+    }
+    check_displacement();
     if (due(next_fields) || fl.time() >= t_end - eps) {
       // Nothing non-finite reaches the file: every snapshot is checked first (the step checks
       // the volume and the pressure residual, which any NaN in the state reaches within a step).
@@ -319,12 +385,16 @@ int run_case(const cosim::RunOptions& o) {
                   max_iter, floor_solves ? fmt::format(", {} stopped at the round-off floor", floor_solves) : "",
                   (fl.water_volume() - V0) / V0, lim_text, check_seconds, checks));
   // the volume budget: what is in the flume = what was there + what came in through the sides + the clip
-  const double change = fl.water_volume() - V0, inflow = fl.inflow_total();
+  const double change = fl.water_volume() - V0, inflow = fl.inflow_total(), source = fl.source_total();
+  const double divergence = fl.divergence_total();
+  const double residual = (change - inflow - source - divergence - clipped) / V0;
   log(
-      fmt::format("volume budget: change {:.6g} m^2 = inflow through the sides {:.6g} + clipped {:.3g}, residual "
-                  "{:.2e} of the volume",
-                  change, inflow, clipped, (change - inflow - clipped) / V0));
-  output.summary("volume_budget_residual", (change - inflow - clipped) / V0);
+      fmt::format("volume budget: change {:.6g} m^2 = inflow through the sides {:.6g} + sources {:.6g}{} + clipped "
+                  "{:.3g}, residual {:.2e} of the volume",
+                  change, inflow, source,
+                  source != 0 ? fmt::format(" + the solve's residual divergence {:.3g}", divergence) : std::string(),
+                  clipped, residual));
+  output.summary("volume_budget_residual", residual);
   return cosim::kExitOk;
 }
 

@@ -159,6 +159,35 @@ void declare_flume_keys(Schema& s) {
   s.real("flume.porous[].kc", 0.0, "-", Range::non_negative(),
          "van-gent: the Keulegan-Carpenter number of the oscillatory term (1 + 7.5/KC); 0: steady flow, factor 1.");
 
+  s.section("flume.caisson",
+            "The caisson: a named solid structure on cell faces whose wet faces are the coupling's panels (one per "
+            "cell face); the flume writes their pressure and force to /interface (README: the caisson and its "
+            "panels).");
+  s.table("flume.caisson.polygon", 2, "m", Range::any(),
+          "Vertices [x, y] of the caisson's outline, in order; every vertex on cell faces (the caisson keeps its "
+          "cells: small displacements).");
+  s.reals("flume.caisson.cog", std::nullopt, "m", Range::any(),
+          "Centre of gravity [x, y], the point moments are taken about and the caisson turns about; default the "
+          "outline's centroid.")
+      .optional();
+  s.option("flume.caisson.motion", "fixed", {"fixed", "sine", "series", "coupled"},
+           "How the walls move: fixed; sine: u = u_max sin(2 pi t / period), v = v_max sin(2 pi t / period) (the "
+           "paper's forced oscillation); series: the t,u,v,omega file; coupled: the DEM's caisson through the "
+           "coupler. A moving wall puts its normal velocity into the fluid as a volume source (it radiates waves).");
+  s.real("flume.caisson.u_max", 0.0, "m/s", Range::any(), "sine: amplitude of the horizontal velocity.");
+  s.real("flume.caisson.v_max", 0.0, "m/s", Range::any(), "sine: amplitude of the vertical velocity.");
+  s.real("flume.caisson.period", std::nullopt, "s", Range::positive(), "sine: period of the motion.").optional();
+  s.text("flume.caisson.file", std::nullopt,
+         "series: a text file of rows `t,u,v,omega` (s, m/s, m/s, rad/s; omega about the centre of gravity), t "
+         "ascending, '#' comments and one header line allowed (relative to the case file); linear in time, held "
+         "beyond its ends.")
+      .optional();
+  s.real("flume.caisson.max_displacement", 0.5, "-", Range::positive(),
+         "The small-displacement check: a warning (or a stop, with stop_on_displacement) when the caisson's "
+         "displacement passes this fraction of the smallest cell beside it.");
+  s.boolean("flume.caisson.stop_on_displacement", false,
+            "Stop the run (exit 1, files flushed) instead of warning when the displacement passes max_displacement.");
+
   s.table_array("flume.probe",
                 "A wave gauge: surface elevation eta(t) from the water in the columns either side of x, "
                 "interpolated linearly between their centres.");
@@ -188,6 +217,8 @@ void declare_flume_keys(Schema& s) {
          "Simulated time between snapshots of F, u, v, p in /fields (the steps land on them).");
   s.real("flume.output.probe_interval", 0.0, "s", Range::non_negative(),
          "Simulated time between rows of /probes; 0: every step.");
+  s.real("flume.output.interface_interval", 0.0, "s", Range::non_negative(),
+         "Simulated time between rows of /interface (panel pressure and force); 0: every step.");
 }
 
 }  // namespace cosim

@@ -43,6 +43,9 @@ class Vof {
   /// Water area (m^2 per unit width, signed along +x / +y) carried through each x-face / y-face
   /// by the last advect(): the fluxes a mass-consistent momentum transport uses.
   const std::vector<double>& water_flux_x() const { return phix_; }
+  /// The dilation indicator of the last step (F > 1/2 at its start): a cell whose velocities
+  /// diverge (a volume source) gains water at this fraction of the volume (Weymouth & Yue 2010).
+  const std::vector<unsigned char>& indicator() const { return c_; }
   const std::vector<double>& water_flux_y() const { return phiy_; }
 
  private:

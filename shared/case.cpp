@@ -843,6 +843,12 @@ Case Case::item(const std::string& path, std::size_t i) const {
   return c;
 }
 
+Case Case::section(const std::string& path) const {
+  Case c = *this;
+  c.prefix_ = prefix_ + path + ".";
+  return c;
+}
+
 std::string Case::where(const std::string& path) const {
   std::string p = prefix_ + path;
   if (auto it = shared_->values.find(p); it != shared_->values.end())

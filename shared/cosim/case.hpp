@@ -134,6 +134,9 @@ class Case {
   /// The i-th table of an array of tables, as a Case rooted there: item("flume.probe", 0).real("x").
   Case item(const std::string& path, std::size_t i) const;
 
+  /// A section as a Case rooted there: section("flume.caisson").real("u_max").
+  Case section(const std::string& path) const;
+
   /// "file:line" where a key (or section) was written, or "--set KEY=VALUE", or "default".
   std::string where(const std::string& path) const;
   /// Throws InputError "where: key = value: message" for checks that need more than one key.

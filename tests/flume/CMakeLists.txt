@@ -104,3 +104,7 @@ cosim_add_test(NAME flume_porous SOURCES test_porous.cpp LIBS flume_core LABELS 
 add_test(NAME flume_porous_dambreak COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_porous_dambreak.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/porous_dambreak)
 set_tests_properties(flume_porous_dambreak PROPERTIES LABELS quick TIMEOUT 300)
+
+# The caisson: panel pressures and force in still water (hydrostatic, uplift from the pores), an
+# outline off the faces refused, a moving wall as a piston against Biesel (kh = 1).
+cosim_add_test(NAME flume_caisson SOURCES test_caisson.cpp LIBS flume_case LABELS quick TIMEOUT 300)

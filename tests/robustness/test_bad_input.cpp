@@ -322,8 +322,7 @@ std::vector<BadInput> classes() {
        .base = kPaper,
        .sets = {"flume.probe[4].x=35.0"},
        .code = kBad,
-       .fragments = {"--set flume.probe[4].x=35.0: flume.probe[4].x = 35.0: the gauge is inside the structure "
-                     "flume.obstacle[0] (",
+       .fragments = {"--set flume.probe[4].x=35.0: flume.probe[4].x = 35.0: the gauge is inside the caisson (",
                      "at the still level y = 0.7 m"}},
       {.name = "grid_too_large",  // refused before anything is allocated (450 bytes a cell)
        .exe = "flume",
