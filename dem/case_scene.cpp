@@ -10,6 +10,7 @@
 
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
+#include "mound.hpp"
 #include "scenes.hpp"
 
 namespace dem {
@@ -299,6 +300,23 @@ int read_body(const cosim::Case& b, Scene& s) {
   return id;
 }
 
+/// [dem.mound] as a profile; with model = "rigid" its foundation walls are added.
+MoundProfile read_rigid_mound(const cosim::Case& c, Scene& s) {
+  MoundProfile m;
+  m.base_level = c.real("dem.mound.base_level");
+  m.crest_level = c.real("dem.mound.crest_level");
+  m.crest_x0 = c.real("dem.mound.crest_x0");
+  m.crest_width = c.real("dem.mound.crest_width");
+  m.front_slope = c.real("dem.mound.front_slope");
+  m.back_slope = c.real("dem.mound.back_slope");
+  m.apron = c.real("dem.mound.apron");
+  if (!(m.crest_level > m.base_level))
+    c.fail("dem.mound.crest_level", fmt::format("must be above dem.mound.base_level = {} ({}): a mound needs a height",
+                                                m.base_level, c.where("dem.mound.base_level")));
+  add_rigid_mound(s, m, material_of(c, s, "dem.mound.material"));
+  return m;
+}
+
 }  // namespace
 
 CaseScene scene_from_case(const cosim::Case& c) {
@@ -315,7 +333,6 @@ CaseScene scene_from_case(const cosim::Case& c) {
     st.still_water_level = c.real("dem.water.level"), st.water_density = c.real("dem.water.density");
   st.skin = c.real("dem.skin");
   st.threads = static_cast<int>(c.integer("dem.threads"));
-  if (c.text("dem.mound.model") == "rigid") c.fail("dem.mound.model", "the rigid-mound model is not built yet");
   out.dt_policy = c.text("dem.dt_policy");
   out.dt_safety = c.real("dem.dt_safety");
   out.overlap_warning = c.real("dem.overlap_warning");
@@ -325,6 +342,7 @@ CaseScene scene_from_case(const cosim::Case& c) {
   read_materials(c, s, kinds);
   read_pairs(c, s, kinds);
   read_walls(c, s);
+  if (c.text("dem.mound.model") == "rigid") out.mound = read_rigid_mound(c, s);
   read_discs(c, s);
   for (std::size_t k = 0; k < c.count("dem.body"); ++k) {
     const cosim::Case b = c.item("dem.body", k);

@@ -1,14 +1,18 @@
 // From a validated case file to the solver's Scene: materials, pair laws, discs, walls and
 // rigid bodies (keys declared in schema.cpp). Input errors name the key and its line.
 #pragma once
+#include <optional>
+
 #include "cosim/case.hpp"
 #include "model.hpp"
+#include "mound.hpp"
 
 namespace dem {
 
 struct CaseScene {
   Scene scene;
-  int caisson = -1;  // the body with role = "caisson" (-1: none)
+  int caisson = -1;                   // the body with role = "caisson" (-1: none)
+  std::optional<MoundProfile> mound;  // dem.mound.model = "rigid": the foundation's profile
   std::string dt_policy;
   double dt_safety = 0.2;
   double overlap_warning = 0.05;

@@ -110,7 +110,21 @@ void declare_dem_keys(Schema& s) {
 
   s.section("dem.mound", "How the rubble mound is modelled.", false);
   s.option("dem.mound.model", "particles", {"particles", "rigid"},
-           "particles: discs; rigid: a rigid foundation (a later issue).");
+           "particles: discs (dem.particles.file); rigid: a rigid frictional foundation, fixed walls along the "
+           "profile below, contact law of the pair (caisson material, dem.mound.material).");
+  s.real("dem.mound.base_level", 0.3, "m", Range::any(), "y of the seabed under the mound (the paper: 0.3).");
+  s.real("dem.mound.crest_level", 0.4, "m", Range::any(),
+         "y of the crest; above base_level (the paper: 0.4, a mound 0.1 m high).");
+  s.real("dem.mound.crest_x0", 34.4, "m", Range::any(), "x of the crest's seaward edge (the paper: 34.4).");
+  s.real("dem.mound.crest_width", 1.2, "m", Range::positive(), "Width of the crest (the paper: 1.2).");
+  s.real("dem.mound.front_slope", 3.0, "-", Range::non_negative(),
+         "Seaward slope, horizontal per vertical (3 = 1:3, the paper's; 0: a vertical face). The seaward toe is "
+         "at crest_x0 - front_slope (crest_level - base_level).");
+  s.real("dem.mound.back_slope", 3.0, "-", Range::non_negative(),
+         "Shoreward slope, horizontal per vertical; the shoreward toe is at crest_x0 + crest_width + back_slope "
+         "(crest_level - base_level).");
+  s.real("dem.mound.apron", 1.0, "m", Range::non_negative(), "rigid: flat seabed of the foundation beyond each toe.");
+  s.text("dem.mound.material", "wall", "rigid: material of the foundation's walls (a dem.material name).");
 
   s.section("dem.water", "Still water: stones below it get their submerged weight. Leave out for none.");
   s.real("dem.water.level", std::nullopt, "m", Range::any(),

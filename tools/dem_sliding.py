@@ -3,7 +3,8 @@
 
 usage: dem_sliding.py DEM.h5 [--check] [--plot OUT.png] [--tol 0.02]
 
-The caisson's horizontal displacement x(t) (/caisson/position) against the rigid-block model
+The caisson's horizontal displacement x(t) (/caisson/position) on its base (the seabed wall, or
+the rigid mound's walls) against the rigid-block model
 m x'' = P(t) - R sign(x'), sticking while |P| <= R, with R = mu W, W = m |g|, the force P(t)
 of the case's force history (REFERENCES 4.3; Newmark 1965). The model is integrated with a fine
 step; for a rectangular or a symmetric triangular pulse the closed form is printed beside it:
@@ -83,7 +84,10 @@ def main():
     hist = body['force_history']
     m = body['mass']
     g = -dem.get('gravity', [0, -9.81])[1]
-    mu = next((p.get('friction', 0.5) for p in dem.get('pair', []) if {p['a'], p['b']} == {body.get('material', 'caisson'), 'wall'}), 0.5)
+    mound = dem.get('mound', {})
+    base = mound.get('material', 'wall') if mound.get('model') == 'rigid' else 'wall'
+    mu = next((p.get('friction', 0.5) for p in dem.get('pair', [])
+               if {p['a'], p['b']} == {body.get('material', 'caisson'), base}), 0.5)
     R = mu * m * g
     x_before = np.interp(hist[0][0], t, x)
     S_dem = x[-1] - x_before

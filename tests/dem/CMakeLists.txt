@@ -22,3 +22,8 @@ cosim_add_test(NAME test_dem_case_scene SOURCES test_case_scene.cpp LIBS dem_run
 # Guards: coincident discs, overlaps at the start, non-finite states (core and executable).
 cosim_add_test(NAME test_dem_guards SOURCES test_guards.cpp LIBS dem_core cosim_shared LABELS unit TIMEOUT 60)
 add_dependencies(test_dem_guards dem)
+
+# The caisson on the rigid mound against the Coulomb sliding block (through the executable).
+cosim_add_test(NAME test_dem_sliding_block SOURCES test_sliding_block.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
+target_compile_definitions(test_dem_sliding_block PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_dem_sliding_block dem)

@@ -124,10 +124,34 @@ void expect_input_error(const std::string& extra, const std::vector<std::string>
   }
 }
 
+// The rigid mound's defaults are the paper's mound (SEED-NOTES.md, "The paper's scene"): crest
+// y 0.4 m from x 34.4 to 35.6 m, 1:3 slopes to the toes at 34.1 and 35.9 m on the bed at 0.3 m.
+TEST(CaseScene, RigidMoundIsItsProfileAsWalls) {
+  const CaseScene cs = load("", {"dem.mound.model=rigid", "dem.mound.material=bed"});
+  const Scene& s = cs.scene;
+  ASSERT_TRUE(cs.mound.has_value());
+  EXPECT_NEAR(cs.mound->toe_x0(), 34.1, 1e-12);
+  EXPECT_NEAR(cs.mound->toe_x1(), 35.9, 1e-12);
+  ASSERT_EQ(s.walls.size(), 2u + 5u);  // the case's polyline, then the foundation
+  const double x[] = {33.1, 34.1, 34.4, 35.6, 35.9, 36.9}, y[] = {0.3, 0.3, 0.4, 0.4, 0.3, 0.3};
+  for (int k = 0; k < 5; ++k) {
+    const Segment& w = s.walls[2 + k];
+    EXPECT_NEAR(w.x0, x[k], 1e-12);
+    EXPECT_NEAR(w.y0, y[k], 1e-12);
+    EXPECT_NEAR(w.x1, x[k + 1], 1e-12);
+    EXPECT_NEAR(w.y1, y[k + 1], 1e-12);
+    EXPECT_EQ(w.material, s.material_index("bed"));
+    EXPECT_EQ(w.shared_start, k > 0);  // one polyline: a corner belongs to one segment
+  }
+  // without the rigid model the profile adds nothing (the particle mound comes from its file)
+  EXPECT_FALSE(load("").mound.has_value());
+}
+
 TEST(CaseScene, InputErrorsNameTheKey) {
   expect_input_error("", {"dem.disc[0].material=granite"}, "dem.disc[0].material");
   expect_input_error("[[dem.pair]]\na = \"stone\"\nb = \"bed\"\nnormal = \"hertz\"\n", {}, "not built yet");
-  expect_input_error("", {"dem.mound.model=rigid"}, "dem.mound.model");
+  expect_input_error("", {"dem.mound.model=rigid", "dem.mound.material=bed", "dem.mound.crest_level=0.3"},
+                     "dem.mound.crest_level = 0.3: must be above dem.mound.base_level = 0.3");
   expect_input_error(
       "[[dem.body]]\nmaterial = \"block\"\nmass = 1.0\nforce_history = [[1.0, 0, 0, 0], [0.5, 0, 0, 0]]\n", {},
       "force_history");

@@ -15,55 +15,11 @@
 #include <string>
 
 #include "cosim/h5.hpp"
+#include "dem_cli.hpp"
 
 namespace {
 
-const std::string kSrc = COSIM_SOURCE_DIR, kBin = COSIM_BIN_DIR, kLayout = DEM_LAYOUT_CHECK;
-const std::string kOut = std::filesystem::temp_directory_path() / ("dem_cases_" + std::to_string(getpid()));
-
-/// Remove the outputs when every test passed (kept for inspection otherwise).
-struct CleanUp : ::testing::Environment {
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(kOut);
-  }
-};
-const auto* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result sh(const std::string& cmd) {
-  std::filesystem::create_directories(kOut);
-  const std::string log = kOut + "/last.log";
-  const int st = std::system((cmd + " > " + log + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
-}
-
-std::string dem_run(const std::string& c, const std::string& out, const std::string& sets = "") {
-  return kBin + "/dem run " + kSrc + "/cases/verification/" + c + " --quiet --out " + kOut + "/" + out + " " + sets;
-}
-
-void check_layout(const std::string& file) {
-  if (!std::filesystem::exists(kLayout)) GTEST_SKIP() << "layout checker not found: " << kLayout;
-  const Result r = sh("/usr/bin/python3 " + kLayout + " " + kOut + "/" + file);
-  EXPECT_EQ(r.code, 0) << r.output;
-}
-
-/// Run a case, then its check script on the result; returns the script's output.
-std::string run_and_check(const std::string& c, const std::string& out, const std::string& script,
-                          const std::string& sets = "", const std::string& check = "--check") {
-  Result r = sh(dem_run(c, out, sets));
-  EXPECT_EQ(r.code, 0) << r.output;
-  r = sh(kSrc + "/tools/" + script + " " + check + " " + kOut + "/" + out);
-  std::printf("%s", r.output.c_str());
-  EXPECT_EQ(r.code, 0) << r.output;
-  return r.output;
-}
+using namespace dem_cli;
 
 // Restitution: measured within 1.1e-3 of the analytic e (the impact's phase within the step, README
 // "Known limits") and 7.2e-4 of t_c (from the series every 1e-4 s: one interval is 1.7e-3 of the
@@ -94,28 +50,6 @@ TEST(DemCases, Incline) {
       run_and_check("incline.toml", "incline/dem.h5", "dem_incline.py", "", "--check --tol 3e-8");
   EXPECT_NE(report.find("clump20"), std::string::npos);
   check_layout("incline/dem.h5");
-}
-
-// REFERENCES 4.3 (Newmark 1965): rectangular pulse S = 0.19620 m, triangular S = 0.09606 m. Table 1
-// x100 (the case): measured +5.3e-3 (rectangle), +4.9e-4 (triangle); bounds 1e-2, 2e-3.
-TEST(DemCases, SlidingBlockUnderPulses) {
-  std::string report =
-      run_and_check("sliding_block.toml", "slide_rect/dem.h5", "dem_sliding.py", "", "--check --tol 0.01");
-  EXPECT_NE(report.find("closed form (rectangle) 0.19620"), std::string::npos) << report;
-  report = run_and_check("sliding_block.toml", "slide_tri/dem.h5", "dem_sliding.py",
-                         "--set 'dem.body[0].force_history=[[0.5, 0, 0, 0], [0.7, 2746.8, 0, 0], [0.9, 0, 0, 0]]'",
-                         "--check --tol 2e-3");
-  EXPECT_NE(report.find("closed form (triangle) 0.09606"), std::string::npos) << report;
-  check_layout("slide_rect/dem.h5");
-}
-
-TEST(DemCases, SlidingBlockConvergesAsTheSpringsStiffen) {
-  // Table 1's springs: 4.6 % too far (within 6 %, not within 1 %); x10^4: +5.5e-4, within 0.1 %.
-  run_and_check("sliding_block.toml", "slide_soft/dem.h5", "dem_sliding.py", "--set 'dem.pair[0].stiffen=1'",
-                "--check --tol 0.06");
-  EXPECT_EQ(sh(kSrc + "/tools/dem_sliding.py --check --tol 0.01 " + kOut + "/slide_soft/dem.h5").code, 1);
-  run_and_check("sliding_block.toml", "slide_hard/dem.h5", "dem_sliding.py", "--set 'dem.pair[0].stiffen=1e4'",
-                "--check --tol 0.001");
 }
 
 TEST(DemCases, RestartFromDemH5ContinuesTheRun) {
