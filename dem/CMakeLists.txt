@@ -4,7 +4,7 @@ target_link_libraries(dem_schema PUBLIC cosim_shared)
 # The solver core: plain structs in, no case loader, no HDF5 (tests and benches build on it alone).
 add_library(dem_core STATIC
   model.cpp contact_law.cpp neighbor_list.cpp contact_forces.cpp gravity.cpp forcing.cpp
-  integrate.cpp stability.cpp simulation.cpp scenes.cpp start_overlap.cpp mound.cpp)
+  integrate.cpp stability.cpp simulation.cpp scenes.cpp start_overlap.cpp mound.cpp panels.cpp)
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_core PRIVATE cosim_flags)
 if(OpenMP_CXX_FOUND)
@@ -12,7 +12,7 @@ if(OpenMP_CXX_FOUND)
 endif()
 
 # The case file -> Scene mapping and the run (case loader, HDF5 output).
-add_library(dem_run STATIC case_scene.cpp run.cpp)
+add_library(dem_run STATIC case_scene.cpp run.cpp replay.cpp)
 target_link_libraries(dem_run PUBLIC dem_core cosim_schema cosim_shared PRIVATE fmt::fmt cosim_flags)
 
 add_executable(dem main.cpp)

@@ -317,6 +317,39 @@ MoundProfile read_rigid_mound(const cosim::Case& c, Scene& s) {
   return m;
 }
 
+/// The caisson's panels: [dem.panels] outline (or the caisson rectangle) cut at dx, dy.
+void read_panels(const cosim::Case& c, const cosim::Case* caisson, CaseScene& out) {
+  std::vector<double> px, py;
+  if (c.has("dem.panels.outline")) {
+    for (const auto& r : c.table("dem.panels.outline")) px.push_back(r[0]), py.push_back(r[1]);
+    if (px.size() < 3) c.fail("dem.panels.outline", "give at least three vertices [[x, y], ...]");
+    double area2 = 0;
+    for (std::size_t k = 0; k < px.size(); ++k) {
+      const std::size_t n = (k + 1) % px.size();
+      area2 += px[k] * py[n] - px[n] * py[k];
+      if (px[k] == px[n] && py[k] == py[n])
+        c.fail("dem.panels.outline", fmt::format("vertices {} and {} are the same point", k, n));
+    }
+    if (!(area2 > 0)) c.fail("dem.panels.outline", "the outline must be counter-clockwise (positive area)");
+    out.panels_from = "dem.panels.outline (" + c.where("dem.panels.outline") + ")";
+  } else if (caisson && caisson->text("shape") == "rectangle") {
+    rectangle_outline(caisson->real("x0"), caisson->real("y0"), caisson->real("width"), caisson->real("height"), px,
+                      py);
+    out.panels_from = "the caisson rectangle (" + caisson->where("x0") + ")";
+  } else {
+    return;  // no outline: a replay refuses, saying what to give
+  }
+  std::vector<int> edges;
+  for (double e : c.reals("dem.panels.edges")) {
+    if (e != std::floor(e) || e >= static_cast<double>(px.size()))
+      c.fail("dem.panels.edges", fmt::format("edge {} is not one of the outline's edges 0 .. {}", e, px.size() - 1));
+    edges.push_back(static_cast<int>(e));
+  }
+  const double dx = c.real("dem.panels.dx"), dy = c.real("dem.panels.dy");
+  out.panels = cut_outline(px, py, edges, dx, dy);
+  out.panel_cell = std::max(dx, dy);
+}
+
 }  // namespace
 
 CaseScene scene_from_case(const cosim::Case& c) {
@@ -344,6 +377,7 @@ CaseScene scene_from_case(const cosim::Case& c) {
   read_walls(c, s);
   if (c.text("dem.mound.model") == "rigid") out.mound = read_rigid_mound(c, s);
   read_discs(c, s);
+  std::size_t caisson_item = 0;
   for (std::size_t k = 0; k < c.count("dem.body"); ++k) {
     const cosim::Case b = c.item("dem.body", k);
     // Names are what the logs call bodies: two given alike would be confused (unnamed ones are "body").
@@ -354,7 +388,12 @@ CaseScene scene_from_case(const cosim::Case& c) {
     if (b.text("role") == "caisson") {
       if (out.caisson >= 0) b.fail("role", "only one body may be the caisson");
       out.caisson = id;
+      caisson_item = k;
     }
+  }
+  if (out.caisson >= 0) {
+    const cosim::Case b = c.item("dem.body", caisson_item);
+    read_panels(c, &b, out);
   }
   if (s.particles.size() == 0) c.fail("dem", "no discs: give dem.particles.file, [[dem.disc]] or [[dem.body]]");
   return out;

@@ -6,6 +6,7 @@
 #include "cosim/case.hpp"
 #include "model.hpp"
 #include "mound.hpp"
+#include "panels.hpp"
 
 namespace dem {
 
@@ -13,6 +14,9 @@ struct CaseScene {
   Scene scene;
   int caisson = -1;                   // the body with role = "caisson" (-1: none)
   std::optional<MoundProfile> mound;  // dem.mound.model = "rigid": the foundation's profile
+  std::vector<Panel> panels;          // the caisson's panels ([dem.panels]); empty without an outline
+  std::string panels_from;            // how they were made, for messages
+  double panel_cell = 0.02;           // m: the larger of dem.panels.dx, dy
   std::string dt_policy;
   double dt_safety = 0.2;
   double overlap_warning = 0.05;

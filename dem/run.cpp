@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include "case_scene.hpp"
@@ -15,6 +16,7 @@
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
+#include "replay.hpp"
 #include "simulation.hpp"
 #include "stability.hpp"
 #include "start_overlap.hpp"
@@ -28,7 +30,8 @@ constexpr const char* kProgram = "dem";
 constexpr long kFiniteCheckEvery = 1000;
 
 /// The numbers an engineer checks before trusting a run; refuses or limits dt (dem.dt_policy).
-void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
+/// Returns the largest step allowed (dem.dt_safety x the critical step; infinite without contacts).
+double check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
   Scene& s = cs.scene;
   const StabilityReport rep = stability_report(s);
   auto log = [&](const std::string& m) { cosim::log_line(kProgram, quiet, m); };
@@ -45,12 +48,12 @@ void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
                     p.label, L.k_n, L.k_s, L.c_n, L.c_s, L.friction, to_string(L.divider), p.m_n, p.zeta_n, p.t_contact,
                     p.restitution, p.dt_n, p.dt_s));
   }
-  if (rep.limiting < 0) return;
+  if (rep.limiting < 0) return std::numeric_limits<double>::infinity();
   const double dt = s.settings.dt, allowed = cs.dt_safety * rep.dt_crit;
   const std::string which = rep.pairs[static_cast<std::size_t>(rep.limiting)].label;
   log(fmt::format("critical dt {:.4g} s ({}), dem.dt {:.4g} s = {:.3f} of it (dem.dt_safety {:.3g})", rep.dt_crit,
                   which, dt, dt / rep.dt_crit, cs.dt_safety));
-  if (dt <= allowed) return;
+  if (dt <= allowed) return allowed;
   if (cs.dt_policy == "refuse")
     c.fail("dem.dt", fmt::format("above {} x the critical step {:.4g} s of the {} contact, i.e. {:.4g} s "
                                  "(set dem.dt_policy = \"limit\" to use that)",
@@ -58,6 +61,7 @@ void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
   s.settings.dt = allowed;
   cosim::log_line(kProgram, false,
                   fmt::format("warning: dem.dt limited to {:.4g} s (dem.dt_policy = \"limit\")", allowed));
+  return allowed;
 }
 
 std::string particle_name(const Scene& s, int i) {
@@ -202,24 +206,136 @@ class Output {
   std::vector<double> state_, times_;
 };
 
-long every(double interval, double dt) { return std::max(1L, std::lround(interval / dt)); }
+/// Rows are due every `interval` seconds of simulated time (0: every step), whatever the step.
+struct RowClock {
+  double interval, next;
+  explicit RowClock(double i) : interval(i), next(i) {}
+  bool due(double t, double dt) {
+    if (interval <= 0) return true;
+    if (t + 0.5 * dt < next) return false;
+    while (next <= t + 0.5 * dt) next += interval;
+    return true;
+  }
+};
+
+/// How the run steps and what pressure the caisson's panels carry in each step: dem.dt steps and
+/// no panels; or a record (--replay), linear in time, or window by window with its sub-steps.
+class StepPlan {
+ public:
+  StepPlan(double end, double dt) : end_(end), dt_(dt) { steps_ = std::lround(std::ceil(end / dt - 1e-9)); }
+
+  /// Replay `rec` into the panels of the caisson; refuses (c.fail) a record that does not cover
+  /// [0, end] unless dem.replay.outside = "hold".
+  void replay(const cosim::Case& c, InterfaceRecord rec, double allowed_dt, bool quiet) {
+    const bool hold = c.text("dem.replay.outside") == "hold";
+    rec_ = std::move(rec);
+    const double first = rec_.windows() ? rec_.window_end.front() - rec_.window_dt.front() : rec_.time.front();
+    const double last = rec_.windows() ? rec_.window_end.back() : rec_.time.back();
+    const double tol = 1e-9 * std::max(1.0, end_);
+    if (!hold && (first > tol || last < end_ - tol))
+      c.fail("dem.replay.outside",
+             fmt::format("the run spans 0 .. {} s (run.end_time) and the record of {} {} .. {} s: shorten the run, or "
+                         "set dem.replay.outside = \"hold\" to hold its first and last pressures",
+                         end_, rec_.file, first, last));
+    if (!rec_.windows()) {
+      cosim::log_line(kProgram, quiet,
+                      fmt::format("replay {}: {} panels, {} rows from {:.6g} to {:.6g} s, linear in time{}", rec_.file,
+                                  rec_.panel_count(), rec_.time.size(), first, last, hold ? ", held outside" : ""));
+      interpolated_ = true;
+      return;
+    }
+    // the windows inside [0, end], the one that holds `end`, then held steps of dem.dt beyond the record
+    steps_ = 0;
+    double t = 0, largest = 0;
+    for (std::size_t k = 0; k < rec_.window_end.size() && t < end_ - tol; ++k) {
+      const double h = rec_.window_dt[k] / double(rec_.substeps[k]);
+      const long n = std::min(rec_.substeps[k], std::lround(std::ceil((end_ - t) / h - 1e-9)));
+      steps_ += n, t = rec_.window_end[k], largest = std::max(largest, h), used_ = k + 1;
+    }
+    if (t < end_ - tol) steps_ += std::lround(std::ceil((end_ - t) / dt_ - 1e-9));
+    if (largest > allowed_dt * (1 + 1e-12))
+      throw cosim::InputError(fmt::format(
+          "dem run --replay {}: a recorded sub-step of {:.4g} s is above dem.dt_safety x the critical step of this "
+          "case, {:.4g} s: the record is not of this case's contact law, or the coupled run was unstable",
+          rec_.file, largest, allowed_dt));
+    cosim::log_line(kProgram, quiet,
+                    fmt::format("replay {}: {} panels, {} coupling windows to {:.6g} s with their sub-steps (largest "
+                                "{:.4g} s, dem.dt {:.4g} s), the pressure held over each window{}",
+                                rec_.file, rec_.panel_count(), used_, last, largest, dt_,
+                                t < end_ - tol ? fmt::format(", the last held to {} s", end_) : std::string()));
+  }
+
+  long steps() const { return steps_; }
+  bool replaying() const { return !rec_.time.empty(); }
+
+  /// Set the step and the panel pressures for the step that starts now.
+  void before_step(Simulation& sim) {
+    if (!replaying()) return;
+    std::vector<double>& p = sim.panel_load().pressure;
+    if (interpolated_) return interpolate_pressure(rec_, sim.time(), p);
+    while (window_ < used_ && sub_ == rec_.substeps[window_]) ++window_, sub_ = 0;
+    if (window_ >= used_) {  // beyond the record: hold the last row with dem.dt steps
+      sim.set_dt(dt_);
+      std::copy_n(rec_.row(rec_.time.size() - 1), p.size(), p.begin());
+      return;
+    }
+    if (sub_ == 0) {
+      sim.set_dt(rec_.window_dt[window_] / double(rec_.substeps[window_]));
+      std::copy_n(rec_.row(window_), p.size(), p.begin());
+    }
+    ++sub_;
+  }
+
+ private:
+  double end_, dt_;
+  long steps_ = 0;
+  InterfaceRecord rec_;
+  bool interpolated_ = false;
+  std::size_t window_ = 0, used_ = 0;
+  long sub_ = 0;
+};
+
+/// The case's caisson panels against the record's; refuses a mismatch saying what differs.
+void check_panels(const CaseScene& cs, const InterfaceRecord& rec) {
+  if (cs.caisson < 0)
+    throw cosim::InputError("dem run --replay " + rec.file + ": the case has no [[dem.body]] with role = \"caisson\"");
+  if (cs.panels.empty())
+    throw cosim::InputError("dem run --replay " + rec.file +
+                            ": the caisson is not a rectangle: give its outline in dem.panels.outline");
+  const std::string diff = panel_mismatch(cs.panels, rec.panels, cs.panel_cell);
+  if (!diff.empty())
+    throw cosim::InputError(
+        fmt::format("dem run --replay {}: its panels are not the case's caisson panels (from {}, "
+                    "dem.panels.dx/dy, a cell {} m): {}",
+                    rec.file, cs.panels_from, cs.panel_cell, diff));
+}
 
 }  // namespace
 
 int run_case(const cosim::RunOptions& o) {
   if (!o.attach.empty()) throw cosim::RunError("dem run --attach: the coupled DEM is not built yet");
-  if (!o.replay.empty()) throw cosim::RunError("dem run --replay: replaying flume pressures is not built yet");
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
   CaseScene cs = scene_from_case(c);
-  check_time_step(c, cs, o.quiet);
+  const double allowed_dt = check_time_step(c, cs, o.quiet);
   check_start_overlaps(c, cs, o.quiet);
   const double end = c.real("run.end_time"), dt = cs.scene.settings.dt;
-  const long steps = std::lround(std::ceil(end / dt - 1e-9));
-  const long series_every = every(c.real("dem.output.series_interval"), dt);
-  const long snapshot_every = every(c.real("dem.output.snapshot_interval"), dt);
+  StepPlan plan(end, dt);
+  if (!o.replay.empty()) {
+    InterfaceRecord rec;
+    try {
+      rec = read_interface(o.replay);
+    } catch (const cosim::InputError& e) {
+      throw cosim::InputError(std::string("dem run --replay: ") + e.what());
+    }
+    check_panels(cs, rec);
+    plan.replay(c, std::move(rec), allowed_dt, o.quiet);
+  }
+  const long steps = plan.steps();
+  RowClock series_clock(c.real("dem.output.series_interval")), snapshot_clock(c.real("dem.output.snapshot_interval"));
   const double warn_at = cs.overlap_warning;
 
   Simulation sim(std::move(cs.scene));
+  if (plan.replaying()) sim.panel_load() = attach_panels(sim.bodies(), cs.caisson, cs.panels);
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
   Output out(o.out, c, sim, cs.caisson);
@@ -232,6 +348,8 @@ int run_case(const cosim::RunOptions& o) {
   out.series(0.0);
   try {
     for (long k = 1; k <= steps; ++k) {
+      plan.before_step(sim);
+      const double step_dt = sim.dt();
       sim.step();
       const double ov = sim.contacts().max_overlap_ratio;
       worst_since_row = std::max(worst_since_row, ov);
@@ -243,7 +361,8 @@ int run_case(const cosim::RunOptions& o) {
                                     "dem.overlap_warning = {:.0f} %): the contact springs are soft for this load",
                                     100 * ov, sim.time(), 100 * warn_at));
       }
-      const bool series = k % series_every == 0 || k == steps, snapshot = k % snapshot_every == 0 || k == steps;
+      const bool series = series_clock.due(sim.time(), step_dt) || k == steps;
+      const bool snapshot = snapshot_clock.due(sim.time(), step_dt) || k == steps;
       // Nothing non-finite reaches the file: the state is checked before every row is written
       // (and the kinetic energy, which overflows first, before a series row).
       bool state_finite = true;

@@ -126,6 +126,27 @@ void declare_dem_keys(Schema& s) {
   s.real("dem.mound.apron", 1.0, "m", Range::non_negative(), "rigid: flat seabed of the foundation beyond each toe.");
   s.text("dem.mound.material", "wall", "rigid: material of the foundation's walls (a dem.material name).");
 
+  s.section("dem.panels",
+            "The caisson's wet surface cut into panels (DESIGN.md section 2), as the flume cuts it: one per cell "
+            "face. A replay's file must hold these panels (count, order, lengths; positions within a cell).",
+            false);
+  s.table("dem.panels.outline", 2, "m", Range::any(),
+          "The caisson's outline [[x, y], ...], counter-clockwise, in its place at the start; left out: the caisson "
+          "rectangle from its top-left corner, so edges 0, 1, 2, 3 are front (seaward), bottom, back, top.")
+      .optional();
+  s.reals("dem.panels.edges", std::vector<double>{0, 1, 2}, "-", Range::non_negative(),
+          "The wet edges in panel order (edge k from vertex k to k + 1), each cut along its direction; default the "
+          "rectangle's front, bottom and back.");
+  s.real("dem.panels.dx", 0.02, "m", Range::positive(),
+         "Flume cell width along the caisson: an edge more horizontal than vertical is cut into round(length / dx) "
+         "equal panels (the paper's grid: 0.02).");
+  s.real("dem.panels.dy", 0.02, "m", Range::positive(),
+         "Flume cell height along the caisson: the other edges are cut into round(length / dy) panels.");
+
+  s.section("dem.replay", "dem run --replay FILE.h5: recorded panel pressures.", false);
+  s.option("dem.replay.outside", "refuse", {"refuse", "hold"},
+           "When the run reaches beyond the record's times: refuse the case, or hold the first / last pressures.");
+
   s.section("dem.water", "Still water: stones below it get their submerged weight. Leave out for none.");
   s.real("dem.water.level", std::nullopt, "m", Range::any(),
          "Still-water level y; a free disc whose centre is below it gets the buoyancy rho_w g V.");

@@ -50,6 +50,7 @@ void Simulation::contact_phase() {
 void Simulation::external_forces() {
   set_weight(scene_.particles, scene_.bodies, scene_.settings);
   add_body_forcing(scene_.bodies, t_);
+  if (panels_.active()) add_panel_forcing(panels_, scene_.bodies, scene_.settings.thickness);
 }
 
 void Simulation::integrate() {

@@ -1,7 +1,8 @@
 // The DEM time loop. One step, as named phases (STYLE.md 1):
 //   broad phase      rebuild the neighbour list when a disc moved more than half the skin
-//   external forces  weight, submerged weight (these start the force   gravity.hpp, forcing.hpp
-//                    accumulators); prescribed body forces
+//   external forces  weight, submerged weight (these start the force   gravity.hpp, forcing.hpp,
+//                    accumulators); prescribed body forces; panel       panels.hpp
+//                    pressures on the caisson
 //   contact forces   narrow phase and the contact law, eqs. (9)-(20)      contact_forces.hpp
 //   integrate        central differences (3)-(8); rigid bodies (33)-(38)  integrate.hpp
 // Forces at t use positions x(t) and the lagged velocities v(t - dt/2).
@@ -13,6 +14,7 @@
 #include "contact_forces.hpp"
 #include "model.hpp"
 #include "neighbor_list.hpp"
+#include "panels.hpp"
 
 namespace dem {
 
@@ -42,6 +44,10 @@ class Simulation {
   /// Contacts and overlap of the last step.
   const ContactStats& contacts() const { return stats_; }
   const PhaseTimes& phase_times() const { return times_; }
+  /// Fluid pressure on a body's panels (a replay or the coupling sets `pressure` before a step).
+  PanelLoad& panel_load() { return panels_; }
+  /// Change the step (a replay of a coupled run takes each window's recorded sub-step).
+  void set_dt(double dt) { scene_.settings.dt = dt; }
   /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
   /// from the half-step velocities.
   double kinetic_energy() const;
@@ -62,6 +68,7 @@ class Simulation {
   ContactStats stats_;
   ThreadForces thread_forces_;
   PhaseTimes times_;
+  PanelLoad panels_;
   double skin_ = 0;
   double t_ = 0;
   long steps_ = 0;

@@ -27,3 +27,9 @@ add_dependencies(test_dem_guards dem)
 cosim_add_test(NAME test_dem_sliding_block SOURCES test_sliding_block.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_sliding_block PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_sliding_block dem)
+cosim_add_test(NAME test_dem_panels SOURCES test_panels.cpp LIBS dem_core LABELS unit TIMEOUT 60)
+
+# dem run --replay: records written by make_interface.py (h5py), through the executable.
+cosim_add_test(NAME test_dem_replay SOURCES test_replay.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
+target_compile_definitions(test_dem_replay PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_dem_replay dem)

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -39,6 +40,7 @@ struct BadInput {
   std::function<void(const fs::path&)> prepare{};            // files that need code (HDF5), given {dir}
   std::string case_path{};                                   // instead of the case: another path
   std::string out{};                                         // --out (default {dir}/out.h5, coupler {dir}/run)
+  std::string replay{};                                      // dem: --replay FILE.h5
 };
 
 std::string expand(std::string s, const fs::path& dir) {
@@ -88,6 +90,21 @@ void flume_like_h5(const fs::path& dir) {
   const std::vector<double> xf{0.0, 0.5, 1.0};
   f.write("/grid/xf", xf);
   f.write("/grid/yf", xf);
+}
+
+/// A flume.h5 /interface of the sliding block's caisson (60 panels: front, bottom, back at 0.02 m)
+/// at the times 0 and 2 s, pressure `p` on every panel (`p_bad` on panel 7 at the second time).
+void interface_h5(const fs::path& dir, double p_bad) {
+  cosim::h5::File f((dir / "flume.h5").string(), "# test");
+  std::vector<double> panels;
+  for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.0, 0.39 - 0.02 * k, -1.0, 0.0, 0.02});
+  for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.01 + 0.02 * k, 0.0, 0.0, -1.0, 0.02});
+  for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.4, 0.01 + 0.02 * k, 1.0, 0.0, 0.02});
+  std::vector<double> time{0.0, 2.0}, pressure(120, 100.0);
+  pressure[67] = p_bad;
+  f.write("/interface/panels", panels, {60, 5});
+  f.write("/interface/time", time);
+  f.write("/interface/pressure", pressure, {2, 60});
 }
 
 /// /particles/state of 2 discs where /particles/shape has 1.
@@ -656,6 +673,65 @@ std::vector<BadInput> classes() {
        .sets = {"dem.mound.front_slope=-1"},
        .code = kBad,
        .fragments = {"dem.mound.front_slope = -1.0: out of range, allowed >= 0"}},
+      // -- dem run --replay FILE.h5 and the caisson's panels
+      {.name = "replay_missing_file",
+       .exe = "dem",
+       .base = kSliding,
+       .code = kBad,
+       .fragments = {"dem run --replay: {dir}/none.h5: cannot open as an HDF5 file: no such file"},
+       .replay = "{dir}/none.h5"},
+      {.name = "replay_no_interface",
+       .exe = "dem",
+       .base = kSliding,
+       .code = kBad,
+       .fragments = {"dem run --replay: {dir}/flume.h5: no /interface/panels: not a flume.h5 or run.h5 with the "
+                     "caisson's panels"},
+       .prepare = flume_like_h5,
+       .replay = "{dir}/flume.h5"},
+      {.name = "replay_pressure_nan",
+       .exe = "dem",
+       .base = kSliding,
+       .code = kBad,
+       .fragments = {"dem run --replay: {dir}/flume.h5: /interface/pressure row 1, panel 7: nan is not finite"},
+       .prepare = [](const fs::path& d) { interface_h5(d, std::nan("")); },
+       .replay = "{dir}/flume.h5"},
+      {.name = "replay_panels_not_the_caissons",
+       .exe = "dem",
+       .base = kSliding,
+       .sets = {"dem.panels.dx=0.04"},
+       .code = kBad,
+       .fragments = {"dem run --replay {dir}/flume.h5: its panels are not the case's caisson panels (from the caisson "
+                     "rectangle (",
+                     "the file has 60 panels, the case's caisson 50"},
+       .prepare = [](const fs::path& d) { interface_h5(d, 100.0); },
+       .replay = "{dir}/flume.h5"},
+      {.name = "replay_outside_the_record",
+       .exe = "dem",
+       .base = kSliding,
+       .sets = {"run.end_time=3.0"},
+       .code = kBad,
+       .fragments = {"dem.replay.outside = \"refuse\": the run spans 0 .. 3 s (run.end_time) and the record of "
+                     "{dir}/flume.h5 0 .. 2 s"},
+       .prepare = [](const fs::path& d) { interface_h5(d, 100.0); },
+       .replay = "{dir}/flume.h5"},
+      {.name = "replay_outside_option",
+       .exe = "dem",
+       .base = kSliding,
+       .sets = {"dem.replay.outside=zero"},
+       .code = kBad,
+       .fragments = {"dem.replay.outside = \"zero\": not one of refuse, hold"}},
+      {.name = "panels_edge_not_in_outline",
+       .exe = "dem",
+       .base = kSliding,
+       .sets = {"dem.panels.edges=[0, 7]"},
+       .code = kBad,
+       .fragments = {"dem.panels.edges = [0.0, 7.0]: edge 7 is not one of the outline's edges 0 .. 3"}},
+      {.name = "panels_outline_clockwise",
+       .exe = "dem",
+       .base = kSliding,
+       .sets = {"dem.panels.outline=[[0, 0], [0, 0.4], [0.4, 0.4], [0.4, 0]]"},
+       .code = kBad,
+       .fragments = {"the outline must be counter-clockwise (positive area)"}},
       {.name = "force_history_descending",
        .exe = "dem",
        .base = kSliding,
@@ -737,6 +813,7 @@ TEST_P(BadInputTest, ExitsWithItsCodeAndMessage) {
   std::string cmd = kBin + "/" + b.exe + " run " + shell_quoted(case_file) + " --quiet --out " + shell_quoted(out);
   if (!b.base.empty()) cmd += " --set run.end_time=0.001";  // written cases set their own
   for (const auto& s : b.sets) cmd += " --set " + shell_quoted(expand(s, dir));
+  if (!b.replay.empty()) cmd += " --replay " + shell_quoted(expand(b.replay, dir));
   const auto r = cosim::test::run_command(cmd);
   EXPECT_EQ(r.code, b.code) << cmd << "\n" << r.output;
   for (const auto& f : b.fragments)
