@@ -10,6 +10,7 @@
 
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
+#include "model_wave.hpp"
 #include "mound.hpp"
 #include "scenes.hpp"
 
@@ -301,7 +302,7 @@ int read_body(const cosim::Case& b, Scene& s) {
 }
 
 /// [dem.mound] as a profile; with model = "rigid" its foundation walls are added.
-MoundProfile read_rigid_mound(const cosim::Case& c, Scene& s) {
+MoundProfile read_mound_profile(const cosim::Case& c) {
   MoundProfile m;
   m.base_level = c.real("dem.mound.base_level");
   m.crest_level = c.real("dem.mound.crest_level");
@@ -313,8 +314,56 @@ MoundProfile read_rigid_mound(const cosim::Case& c, Scene& s) {
   if (!(m.crest_level > m.base_level))
     c.fail("dem.mound.crest_level", fmt::format("must be above dem.mound.base_level = {} ({}): a mound needs a height",
                                                 m.base_level, c.where("dem.mound.base_level")));
+  return m;
+}
+
+MoundProfile read_rigid_mound(const cosim::Case& c, Scene& s) {
+  const MoundProfile m = read_mound_profile(c);
   add_rigid_mound(s, m, material_of(c, s, "dem.mound.material"));
   return m;
+}
+
+/// [dem.model_wave]: the caisson's force history from Goda's and Sainflou's formulas.
+void read_model_wave(const cosim::Case& c, const cosim::Case& caisson, CaseScene& out) {
+  Scene& s = out.scene;
+  const auto k = std::size_t(out.caisson);
+  if (caisson.text("shape") != "rectangle")
+    caisson.fail("shape", "[dem.model_wave] needs the caisson as a rectangle (x0, y0, width, height)");
+  if (!c.has("dem.water")) c.fail("dem.model_wave", "needs [dem.water] (the still-water level)");
+  if (caisson.has("force_history") || !caisson.text("force_file").empty())
+    caisson.fail(caisson.has("force_history") ? "force_history" : "force_file",
+                 "give a force history or [dem.model_wave], not both");
+  ModelWave w;
+  w.height = c.real("dem.model_wave.height"), w.period = c.real("dem.model_wave.period");
+  w.start = c.real("dem.model_wave.start"), w.waves = c.integer("dem.model_wave.waves");
+  w.impulse_duration = c.real("dem.model_wave.impulse_duration");
+  w.impulse_ratio = c.real("dem.model_wave.impulse_ratio");
+  w.takahashi = c.text("dem.model_wave.pressure") == "takahashi";
+  w.beta = c.real("dem.model_wave.angle"), w.h_b = c.real("dem.model_wave.breaker_depth");
+  const MoundProfile m = read_mound_profile(c);
+  Breakwater b{
+      s.settings.still_water_level, m.base_level,          m.crest_level,          m.crest_x0,    caisson.real("x0"),
+      caisson.real("y0"),           caisson.real("width"), caisson.real("height"), s.bodies.x[k], s.bodies.y[k],
+      s.settings.water_density,     -s.settings.gy};
+  const ModelWaveForces f = model_wave_forces(w, b);
+  if (!f.problem.empty()) c.fail("dem.model_wave", f.problem + " (the caisson, [dem.mound] and dem.water.level)");
+  model_wave_history(w, b, f, s.settings.thickness, c.real("run.end_time"), s.bodies.forcing[k]);
+  const GodaInput& in = f.input;
+  const GodaResult& g = f.goda;
+  out.notes.push_back(fmt::format(
+      "model wave H {} m, T {} s on h {:.4g} m, d {:.4g} m, h' {:.4g} m, hc {:.4g} m, B {:.4g} m, BM {:.4g} m: "
+      "L {:.4g} m, alpha1 {:.4f}, alpha2 {:.4f}, alphaI {:.4f}, alpha3 {:.4f}, p1 {:.1f} Pa ({}), p3 {:.1f}, p4 "
+      "{:.1f}, "
+      "pu {:.1f} Pa",
+      w.height, w.period, in.h, in.d, in.h_prime, in.hc, in.B, in.BM, g.L, g.alpha1, g.alpha2, g.alphaI, g.alpha3, g.p1,
+      w.takahashi ? "Takahashi" : "Goda", g.p3, g.p4, g.pu));
+  const double W = s.bodies.mass[k] * b.g / s.settings.thickness;
+  out.notes.push_back(fmt::format(
+      "model wave per metre: push P {:.1f} N at {:.4g} m above the base, impulse {:.3g} P over {:.3g} s, uplift U "
+      "{:.1f} N, pull {:.1f} N (Sainflou trough) at {:.4g} m, buoyancy {:.1f} N; weight {:.1f} N, "
+      "(W - buoyancy - U) / P = {:.3f} (times mu: the sliding safety factor)",
+      g.P, f.arm_push, w.impulse_ratio, w.impulse_duration * w.period, g.U, f.pull, f.arm_pull, f.buoyancy, W,
+      (W - f.buoyancy - g.U) / g.P));
 }
 
 /// The caisson's panels: [dem.panels] outline (or the caisson rectangle) cut at dx, dy.
@@ -394,6 +443,9 @@ CaseScene scene_from_case(const cosim::Case& c) {
   if (out.caisson >= 0) {
     const cosim::Case b = c.item("dem.body", caisson_item);
     read_panels(c, &b, out);
+    if (c.has("dem.model_wave")) read_model_wave(c, b, out);
+  } else if (c.has("dem.model_wave")) {
+    c.fail("dem.model_wave", "needs a [[dem.body]] with role = \"caisson\"");
   }
   if (s.particles.size() == 0) c.fail("dem", "no discs: give dem.particles.file, [[dem.disc]] or [[dem.body]]");
   return out;

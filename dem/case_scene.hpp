@@ -17,6 +17,7 @@ struct CaseScene {
   std::vector<Panel> panels;          // the caisson's panels ([dem.panels]); empty without an outline
   std::string panels_from;            // how they were made, for messages
   double panel_cell = 0.02;           // m: the larger of dem.panels.dx, dy
+  std::vector<std::string> notes;     // derived numbers to log at start (the model wave's forces)
   std::string dt_policy;
   double dt_safety = 0.2;
   double overlap_warning = 0.05;

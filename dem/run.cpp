@@ -316,6 +316,7 @@ int run_case(const cosim::RunOptions& o) {
   if (!o.attach.empty()) throw cosim::RunError("dem run --attach: the coupled DEM is not built yet");
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
   CaseScene cs = scene_from_case(c);
+  for (const std::string& note : cs.notes) cosim::log_line(kProgram, o.quiet, note);
   const double allowed_dt = check_time_step(c, cs, o.quiet);
   check_start_overlaps(c, cs, o.quiet);
   const double end = c.real("run.end_time"), dt = cs.scene.settings.dt;

@@ -147,6 +147,26 @@ void declare_dem_keys(Schema& s) {
   s.option("dem.replay.outside", "refuse", {"refuse", "hold"},
            "When the run reaches beyond the record's times: refuse the case, or hold the first / last pressures.");
 
+  s.section("dem.model_wave",
+            "Synthetic model-wave forcing of the caisson (Takayama et al. 2004 shape): per wave a Goda push with a "
+            "triangular impulse, then a Sainflou-trough pull, Goda's uplift and the buoyancy; needs [dem.water] and a "
+            "rectangle caisson, the mound from [dem.mound]. Waves come from -x.");
+  s.real("dem.model_wave.height", std::nullopt, "m", Range::positive(), "Design wave height H_D (Goda: H_max).");
+  s.real("dem.model_wave.period", std::nullopt, "s", Range::positive(), "Wave period T.");
+  s.real("dem.model_wave.start", 0.0, "s", Range::non_negative(), "Time at which the first push begins.");
+  s.integer("dem.model_wave.waves", 0, "-", Range::non_negative(), "Number of waves (0: until run.end_time).");
+  s.real("dem.model_wave.impulse_duration", 0.05, "-", Range::closed(0.0, 0.5),
+         "Duration of the triangular impulse as a fraction of T. Our choice (REFERENCES.md 5: the published "
+         "constants are not at hand), of the order of a few per cent of T.");
+  s.real("dem.model_wave.impulse_ratio", 1.0, "-", Range::non_negative(),
+         "Peak of the impulse over the push's sine peak P (Goda). Our choice, as impulse_duration; 0: no impulse.");
+  s.option("dem.model_wave.pressure", "goda", {"goda", "takahashi"},
+           "p1 with Goda's alpha2, or with max(alpha2, alphaI) (Takahashi et al. 1994's impulsive coefficient).");
+  s.real("dem.model_wave.angle", 0.0, "rad", Range::closed(0.0, 1.5707963267948966),
+         "Wave angle beta from the wall's normal.");
+  s.real("dem.model_wave.breaker_depth", 0.0, "m", Range::non_negative(),
+         "Goda's h_b, the depth 5 H_1/3 seaward of the wall; 0: the depth at the mound's toe.");
+
   s.section("dem.water", "Still water: stones below it get their submerged weight. Leave out for none.");
   s.real("dem.water.level", std::nullopt, "m", Range::any(),
          "Still-water level y; a free disc whose centre is below it gets the buoyancy rho_w g V.");

@@ -33,3 +33,7 @@ cosim_add_test(NAME test_dem_panels SOURCES test_panels.cpp LIBS dem_core LABELS
 cosim_add_test(NAME test_dem_replay SOURCES test_replay.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_replay PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_replay dem)
+cosim_add_test(NAME test_dem_wave_pressure SOURCES test_wave_pressure.cpp LIBS dem_core LABELS unit TIMEOUT 60)
+cosim_add_test(NAME test_dem_model_wave SOURCES test_model_wave.cpp LIBS dem_core cosim_shared LABELS quick TIMEOUT 300)
+target_compile_definitions(test_dem_model_wave PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_dem_model_wave dem)

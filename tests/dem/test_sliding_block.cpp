@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cosim/h5.hpp"
+#include "coulomb_block.hpp"
 #include "dem_cli.hpp"
 
 namespace {
@@ -45,28 +46,10 @@ struct History {
   }
 };
 
-struct Block {
-  double final_x = 0, max_x = 0;
-};
-
-/// The Coulomb block by explicit steps of 1e-6 s with the force at mid-step; a step in which the
-/// velocity would change sign ends at rest (friction stops the block within it).
-Block coulomb_block(const History& h, double t_end) {
-  const double dt = 1e-6;
-  double x = 0, v = 0;
-  Block b;
-  for (double t = h.t.front(); t < t_end; t += dt) {
-    const double p = h.at(t + 0.5 * dt);
-    double a = 0;
-    if (v != 0.0 || std::abs(p) > kR) a = (p - kR * std::copysign(1.0, v != 0.0 ? v : p)) / kMass;
-    double v1 = v + a * dt;
-    if (v != 0.0 && v1 * v < 0) v1 = 0.0;
-    x += 0.5 * (v + v1) * dt;
-    v = v1;
-    b.max_x = std::max(b.max_x, x);
-  }
-  b.final_x = x;
-  return b;
+/// The Coulomb block under h with the constant resistance R = mu W.
+dem_test::BlockPath coulomb_block(const History& h, double t_end) {
+  return dem_test::coulomb_block([&](double t) { return h.at(t); }, [](double) { return kR; }, kMass, h.t.front(),
+                                 t_end);
 }
 
 struct Record {
@@ -115,7 +98,7 @@ History triangle(double t0, double peak, double tau) { return {{t0, t0 + 0.5 * t
 TEST(SlidingBlock, TriangularPulseSlidesAsTheCoulombBlock) {
   const History h = triangle(0.3, 2000.0, 0.8);
   const Record r = run_block("tri/dem.h5", h);
-  const Block b = coulomb_block(h, r.t.back());
+  const dem_test::BlockPath b = coulomb_block(h, r.t.back());
   const double A = 2000.0 / kMass, q = 1 - kR / 2000.0;
   const double closed = (1 + std::numbers::sqrt2) * (1 + std::numbers::sqrt2) * q * q * q * A * 0.64 / 12;
   const double s = slide(r, 0.3);
@@ -140,7 +123,7 @@ TEST(SlidingBlock, SineTrainSlidesAsTheCoulombBlock) {
     h.P.push_back(k % per_half == 0 ? 0.0 : (s > 0 ? 2000.0 : 1600.0) * s);
   }
   const Record r = run_block("sine/dem.h5", h, 2.0);
-  const Block b = coulomb_block(h, r.t.back());
+  const dem_test::BlockPath b = coulomb_block(h, r.t.back());
   const double s = slide(r, t0);
   double dem_max = -1e9;
   for (double x : r.x) dem_max = std::max(dem_max, x);
