@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""The caisson's motion against time from a dem.h5: sliding, settlement and tilt (and the force
+on it), for any DEM run with a caisson (the rigid or the particle mound, prescribed forces, the
+model wave, a --replay).
+
+usage: dem_caisson.py DEM.h5 [DEM2.h5 ...] --plot OUT.png [--label NAME ...] [--no-force]
+
+Reads /caisson/time and /caisson/position (x, y, theta from the initial state) and
+/caisson/force (Fx, Fy, moment: every force on the caisson but its weight and the contacts):
+  sliding     x (mm), shoreward +
+  settlement  -y (mm), downward +
+  tilt        theta (mrad), counter-clockwise + (a caisson facing waves from -x tilts shoreward
+              with theta < 0)
+  force       Fx, Fy (N per dem.thickness)
+Several files are drawn over each other (one label each; default the run's title). Prints each
+file's end values and extremes.
+"""
+import argparse
+import tomllib
+
+import h5py
+import numpy as np
+
+
+def read(path):
+    with h5py.File(path, 'r') as f:
+        t = f['/caisson/time'][:]
+        pos = f['/caisson/position'][:]
+        force = f['/caisson/force'][:]
+        case = tomllib.loads(f.attrs['case'])
+    return t, pos, force, case.get('run', {}).get('title', path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('files', nargs='+')
+    ap.add_argument('--plot', help='write a PNG figure')
+    ap.add_argument('--label', nargs='*', default=[])
+    ap.add_argument('--no-force', action='store_true', help='leave out the force panel')
+    a = ap.parse_args()
+    runs = [read(p) for p in a.files]
+    for p, (t, pos, force, title) in zip(a.files, runs):
+        print(f'{p}: t = {t[-1]:.4g} s: sliding {1e3 * pos[-1, 0]:.3f} mm (largest {1e3 * pos[:, 0].max():.3f}, '
+              f'smallest {1e3 * pos[:, 0].min():.3f}), settlement {-1e3 * pos[-1, 1]:.4f} mm (largest '
+              f'{-1e3 * pos[:, 1].min():.4f}), tilt {1e3 * pos[-1, 2]:.4f} mrad (extremes {1e3 * pos[:, 2].min():.4f}, '
+              f'{1e3 * pos[:, 2].max():.4f}); largest Fx {force[:, 0].max():.1f} N, smallest {force[:, 0].min():.1f} N')
+    if not a.plot:
+        return
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rows = 3 if a.no_force else 4
+    fig, ax = plt.subplots(rows, 1, figsize=(8, 2.2 * rows), sharex=True)
+    for k, (t, pos, force, title) in enumerate(runs):
+        label = a.label[k] if k < len(a.label) else title
+        ax[0].plot(t, 1e3 * pos[:, 0], label=label)
+        ax[1].plot(t, -1e3 * pos[:, 1], label=label)
+        ax[2].plot(t, 1e3 * pos[:, 2], label=label)
+        if not a.no_force:
+            ax[3].plot(t, force[:, 0], label=f'Fx {label}' if len(runs) > 1 else 'Fx')
+            ax[3].plot(t, force[:, 1], '--', label=f'Fy {label}' if len(runs) > 1 else 'Fy')
+    ax[0].set_ylabel('sliding (mm)')
+    ax[1].set_ylabel('settlement (mm)')
+    ax[2].set_ylabel('tilt (mrad)')
+    if not a.no_force:
+        ax[3].set_ylabel('force (N)')
+        ax[3].legend(fontsize=8)
+    ax[0].legend(fontsize=8)
+    ax[-1].set_xlabel('t (s)')
+    ax[0].set_title('Caisson motion')
+    for x in ax:
+        x.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(a.plot, dpi=120)
+    print(f'wrote {a.plot}')
+
+
+if __name__ == '__main__':
+    main()
