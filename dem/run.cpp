@@ -295,6 +295,14 @@ class StepPlan {
   long sub_ = 0;
 };
 
+/// Whether a history ever gives a force or a moment.
+bool prescribes_force(const ForceHistory& h) {
+  auto nonzero = [](const std::vector<double>& v) {
+    return std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; });
+  };
+  return h.fx != 0 || h.fy != 0 || h.moment != 0 || nonzero(h.hx) || nonzero(h.hy) || nonzero(h.hm);
+}
+
 /// The case's caisson panels against the record's; refuses a mismatch saying what differs.
 void check_panels(const CaseScene& cs, const InterfaceRecord& rec) {
   if (cs.caisson < 0)
@@ -322,6 +330,13 @@ int run_case(const cosim::RunOptions& o) {
   const double end = c.real("run.end_time"), dt = cs.scene.settings.dt;
   StepPlan plan(end, dt);
   if (!o.replay.empty()) {
+    if (c.has("dem.model_wave"))
+      c.fail("dem.model_wave",
+             "--replay " + o.replay + " gives the caisson its fluid force: leave out [dem.model_wave]");
+    if (cs.caisson >= 0 && prescribes_force(cs.scene.bodies.forcing[std::size_t(cs.caisson)]))
+      cosim::log_line(kProgram, false,
+                      "warning: the case's prescribed force on the caisson (force, force_history or force_file) is "
+                      "added to the replayed pressures");
     InterfaceRecord rec;
     try {
       rec = read_interface(o.replay);

@@ -174,6 +174,15 @@ TEST(Replay, OutsideTheRecordIsRefusedOrHeld) {
                      "/short/flume.h5 --set dem.replay.outside=hold --set run.end_time=0.8 "
                      "--set 'dem.body[0].force_history=[[0.0, 0, 0, 0]]'"));
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;  // a zero history is no force
+  // the case's own pulse would be added to the pressures: said even with --quiet
+  const Result added = sh(dem_run("sliding_block.toml", "short_added/dem.h5",
+                                  "--replay " + kOut +
+                                      "/short/flume.h5 --set dem.replay.outside=hold "
+                                      "--set run.end_time=0.01"));
+  EXPECT_EQ(added.code, 0) << added.output;
+  EXPECT_NE(added.output.find("warning: the case's prescribed force on the caisson"), std::string::npos)
+      << added.output;
   const auto t = rows("short_run/dem.h5", "/caisson/time");
   const auto f = rows("short_run/dem.h5", "/caisson/force");
   for (std::size_t k = 1; k < t.size(); ++k) {

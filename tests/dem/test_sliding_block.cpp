@@ -166,4 +166,40 @@ TEST(SlidingBlock, SoftSpringsMissTheBound) {
   EXPECT_GT(std::abs(s / b - 1), 5e-3);
 }
 
+// The caisson lifts off the rigid mound and tilts on it. Lift: an upward force at the centre of
+// gravity ramped from 0 at 0.3 s to 1.5 W at 0.4 s, then held to 0.6 s: the contacts let go
+// quasi-statically when it reaches W (at 0.3 + 0.1/1.5 s), then m y'' = F(t) - W: over the rest
+// of the ramp (s1 = 0.1/3 s) a grows linearly to 0.5 g, y1 = 0.5 g s1^2 / 6, v1 = 0.5 g s1 / 2;
+// then y = y1 + v1 s2 + 0.25 g s2^2 for s2 = 0.2 s; plus the static overlap W / (39 k_n) it
+// recovers. Measured +3.2e-6; bound 1e-4 relative (a step to 1.5 W instead releases the springs'
+// energy as a kick: +1.2e-3). Tilt: a moment of 50 N m (ramped over 0.2 s, held) with Table 1's
+// springs (k_n 6.2e4 per contact, 39 base members 0.01 m apart): theta = M / (k_n sum x_k^2 -
+// W h), sum x_k^2 = 0.494 m^2, h = 0.2 m: 1.6623e-3 rad (as test_dem_rigid_body on the seabed);
+// measured +5.8e-4; bound 2 %.
+TEST(SlidingBlock, LiftsAndTiltsOnTheRigidMound) {
+  const double W = kMass * kG, F = 1.5 * W;
+  Result r = sh(dem_run("sliding_block.toml", "lift/dem.h5",
+                        "--set run.end_time=0.6 --set 'dem.body[0].force_history=[[0.3, 0, 0, 0], [0.4, 0, " +
+                            History::fmt(F) + ", 0], [0.6, 0, " + History::fmt(F) + ", 0]]'"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = cosim::h5::read(kOut + "/lift/dem.h5", "/caisson/time", nullptr);
+  const auto p = cosim::h5::read(kOut + "/lift/dem.h5", "/caisson/position", nullptr);
+  const auto k0 = std::size_t(std::lower_bound(t.begin(), t.end(), 0.3 - 1e-9) - t.begin());
+  const double s1 = 0.1 / 3, s2 = 0.2, y1 = 0.5 * kG * s1 * s1 / 6, v1 = 0.5 * kG * s1 / 2;
+  const double lift = p[p.size() - 2] - p[3 * k0 + 1];
+  const double expected = W / (39 * 6.2e8) + y1 + v1 * s2 + 0.25 * kG * s2 * s2;
+  std::printf("lift: %.7f m against %.7f m (%+.2e)\n", lift, expected, lift / expected - 1);
+  EXPECT_NEAR(lift, expected, 1e-4 * expected);
+  r = sh(dem_run("sliding_block.toml", "tilt/dem.h5",
+                 "--set run.end_time=1.5 --set dem.pair[0].stiffen=1 "
+                 "--set 'dem.body[0].force_history=[[0.3, 0, 0, 0], [0.5, 0, 0, 50.0], [1.5, 0, 0, 50.0]]'"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto q = cosim::h5::read(kOut + "/tilt/dem.h5", "/caisson/position", nullptr);
+  double sum_x2 = 0;
+  for (int k = 0; k <= 38; ++k) sum_x2 += std::pow(0.01 * (k - 19), 2);
+  const double theta = 50.0 / (6.2e4 * sum_x2 - W * 0.2);
+  std::printf("tilt: %.5e rad against %.5e rad (%+.2e)\n", q.back(), theta, q.back() / theta - 1);
+  EXPECT_NEAR(q.back(), theta, 2e-2 * theta);
+}
+
 }  // namespace

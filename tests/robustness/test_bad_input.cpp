@@ -753,6 +753,14 @@ std::vector<BadInput> classes() {
        .code = kBad,
        .fragments = {"dem.model_wave: the still-water level is not above the mound's crest (the caisson, [dem.mound] "
                      "and dem.water.level)"}},
+      {.name = "model_wave_and_replay",
+       .exe = "dem",
+       .base = "model_wave.toml",
+       .code = kBad,
+       .fragments = {"dem.model_wave: --replay {dir}/flume.h5 gives the caisson its fluid force: leave out "
+                     "[dem.model_wave]"},
+       .prepare = [](const fs::path& d) { interface_h5(d, 100.0); },
+       .replay = "{dir}/flume.h5"},
       {.name = "model_wave_impulse_too_long",
        .exe = "dem",
        .base = "model_wave.toml",
