@@ -13,6 +13,14 @@ namespace dem {
 InterfaceRecord read_interface(const std::string& file) {
   namespace h5 = cosim::h5;
   auto bad = [&](const std::string& what) { throw cosim::InputError(file + ": " + what); };
+  // In a run.h5 /interface and /windows are external links: one that does not resolve is an error,
+  // never a record without windows.
+  for (const char* group : {"/interface", "/windows"})
+    if (h5::exists(file, group) && !h5::exists(file, std::string(group) + "/time"))
+      bad(
+          fmt::format("{} has no time: a link whose target is missing (run.h5 links flume.h5 and coupling.h5 "
+                      "beside it), or not the layout of DESIGN.md section 4",
+                      group));
   if (!h5::exists(file, "/interface/panels"))
     bad("no /interface/panels: not a flume.h5 or run.h5 with the caisson's panels (DESIGN.md section 4)");
   InterfaceRecord r;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,14 @@ TEST(Replay, CoupledWindowsAreReplayedWithTheirSubsteps) {
   EXPECT_NEAR(t[570], 0.017, 1e-12);
   EXPECT_NEAR(t[571] - t[570], 2e-5, 1e-12);
   EXPECT_NEAR(t.back(), 0.027, 1e-12);
+  // without coupling.h5 beside run.h5 the /windows link does not resolve: refused, not replayed
+  // as a record without windows
+  std::filesystem::create_directories(kOut + "/nolink");
+  std::filesystem::copy_file(kOut + "/coupled/flume.h5", kOut + "/nolink/flume.h5");
+  std::filesystem::copy_file(kOut + "/coupled/run.h5", kOut + "/nolink/run.h5");
+  const Result n = sh(dem_run("sliding_block.toml", "nolink_run/dem.h5", "--replay " + kOut + "/nolink/run.h5"));
+  EXPECT_EQ(n.code, 2) << n.output;
+  EXPECT_NE(n.output.find("/windows has no time: a link whose target is missing"), std::string::npos) << n.output;
   // 7 sub-steps of 1e-3 s: above 0.2 x the critical step 1.02e-3 s of Table 1 x10^4
   ASSERT_EQ(sh(kMake + kOut + "/unstable" + kRect + " --front 0.01:1000 0.017:3000 --windows 0.01:500 0.007:7").code,
             0);
