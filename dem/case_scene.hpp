@@ -1,14 +1,23 @@
 // From a validated case file to the solver's Scene: materials, pair laws, discs, walls and
 // rigid bodies (keys declared in schema.cpp). Input errors name the key and its line.
 #pragma once
+#include <optional>
+
 #include "cosim/case.hpp"
 #include "model.hpp"
+#include "mound.hpp"
+#include "panels.hpp"
 
 namespace dem {
 
 struct CaseScene {
   Scene scene;
-  int caisson = -1;  // the body with role = "caisson" (-1: none)
+  int caisson = -1;                   // the body with role = "caisson" (-1: none)
+  std::optional<MoundProfile> mound;  // dem.mound.model = "rigid": the foundation's profile
+  std::vector<Panel> panels;          // the caisson's panels ([dem.panels]); empty without an outline
+  std::string panels_from;            // how they were made, for messages
+  double panel_cell = 0.02;           // m: the larger of dem.panels.dx, dy
+  std::vector<std::string> notes;     // derived numbers to log at start (the model wave's forces)
   std::string dt_policy;
   double dt_safety = 0.2;
   double overlap_warning = 0.05;

@@ -110,7 +110,62 @@ void declare_dem_keys(Schema& s) {
 
   s.section("dem.mound", "How the rubble mound is modelled.", false);
   s.option("dem.mound.model", "particles", {"particles", "rigid"},
-           "particles: discs; rigid: a rigid foundation (a later issue).");
+           "particles: discs (dem.particles.file); rigid: a rigid frictional foundation, fixed walls along the "
+           "profile below, contact law of the pair (caisson material, dem.mound.material).");
+  s.real("dem.mound.base_level", 0.3, "m", Range::any(), "y of the seabed under the mound (the paper: 0.3).");
+  s.real("dem.mound.crest_level", 0.4, "m", Range::any(),
+         "y of the crest; above base_level (the paper: 0.4, a mound 0.1 m high).");
+  s.real("dem.mound.crest_x0", 34.4, "m", Range::any(), "x of the crest's seaward edge (the paper: 34.4).");
+  s.real("dem.mound.crest_width", 1.2, "m", Range::positive(), "Width of the crest (the paper: 1.2).");
+  s.real("dem.mound.front_slope", 3.0, "-", Range::non_negative(),
+         "Seaward slope, horizontal per vertical (3 = 1:3, the paper's; 0: a vertical face). The seaward toe is "
+         "at crest_x0 - front_slope (crest_level - base_level).");
+  s.real("dem.mound.back_slope", 3.0, "-", Range::non_negative(),
+         "Shoreward slope, horizontal per vertical; the shoreward toe is at crest_x0 + crest_width + back_slope "
+         "(crest_level - base_level).");
+  s.real("dem.mound.apron", 1.0, "m", Range::non_negative(), "rigid: flat seabed of the foundation beyond each toe.");
+  s.text("dem.mound.material", "wall", "rigid: material of the foundation's walls (a dem.material name).");
+
+  s.section("dem.panels",
+            "The caisson's wet surface cut into panels (DESIGN.md section 2), as the flume cuts it: one per cell "
+            "face. A replay's file must hold these panels (count, order, lengths; positions within a cell).",
+            false);
+  s.table("dem.panels.outline", 2, "m", Range::any(),
+          "The caisson's outline [[x, y], ...], counter-clockwise, in its place at the start; left out: the caisson "
+          "rectangle from its top-left corner, so edges 0, 1, 2, 3 are front (seaward), bottom, back, top.")
+      .optional();
+  s.reals("dem.panels.edges", std::vector<double>{0, 1, 2}, "-", Range::non_negative(),
+          "The wet edges in panel order (edge k from vertex k to k + 1), each cut along its direction; default the "
+          "rectangle's front, bottom and back.");
+  s.real("dem.panels.dx", 0.02, "m", Range::positive(),
+         "Flume cell width along the caisson: an edge more horizontal than vertical is cut into round(length / dx) "
+         "equal panels (the paper's grid: 0.02).");
+  s.real("dem.panels.dy", 0.02, "m", Range::positive(),
+         "Flume cell height along the caisson: the other edges are cut into round(length / dy) panels.");
+
+  s.section("dem.replay", "dem run --replay FILE.h5: recorded panel pressures.", false);
+  s.option("dem.replay.outside", "refuse", {"refuse", "hold"},
+           "When the run reaches beyond the record's times: refuse the case, or hold the first / last pressures.");
+
+  s.section("dem.model_wave",
+            "Synthetic model-wave forcing of the caisson (Takayama et al. 2004 shape): per wave a Goda push with a "
+            "triangular impulse, then a Sainflou-trough pull, Goda's uplift and the buoyancy; needs [dem.water] and a "
+            "rectangle caisson, the mound from [dem.mound]. Waves come from -x.");
+  s.real("dem.model_wave.height", std::nullopt, "m", Range::positive(), "Design wave height H_D (Goda: H_max).");
+  s.real("dem.model_wave.period", std::nullopt, "s", Range::positive(), "Wave period T.");
+  s.real("dem.model_wave.start", 0.0, "s", Range::non_negative(), "Time at which the first push begins.");
+  s.integer("dem.model_wave.waves", 0, "-", Range::non_negative(), "Number of waves (0: until run.end_time).");
+  s.real("dem.model_wave.impulse_duration", 0.05, "-", Range::closed(0.0, 0.5),
+         "Duration of the triangular impulse as a fraction of T. Our choice (REFERENCES.md 5: the published "
+         "constants are not at hand), of the order of a few per cent of T.");
+  s.real("dem.model_wave.impulse_ratio", 1.0, "-", Range::non_negative(),
+         "Peak of the impulse over the push's sine peak P (Goda). Our choice, as impulse_duration; 0: no impulse.");
+  s.option("dem.model_wave.pressure", "goda", {"goda", "takahashi"},
+           "p1 with Goda's alpha2, or with max(alpha2, alphaI) (Takahashi et al. 1994's impulsive coefficient).");
+  s.real("dem.model_wave.angle", 0.0, "rad", Range::closed(0.0, 1.5707963267948966),
+         "Wave angle beta from the wall's normal.");
+  s.real("dem.model_wave.breaker_depth", 0.0, "m", Range::non_negative(),
+         "Goda's h_b, the depth 5 H_1/3 seaward of the wall; 0: the depth at the mound's toe.");
 
   s.section("dem.water", "Still water: stones below it get their submerged weight. Leave out for none.");
   s.real("dem.water.level", std::nullopt, "m", Range::any(),
