@@ -134,9 +134,9 @@ void declare_dem_keys(Schema& s) {
           "The caisson's outline [[x, y], ...], counter-clockwise, in its place at the start; left out: the caisson "
           "rectangle from its top-left corner, so edges 0, 1, 2, 3 are front (seaward), bottom, back, top.")
       .optional();
-  s.reals("dem.panels.edges", std::vector<double>{0, 1, 2}, "-", Range::non_negative(),
+  s.reals("dem.panels.edges", std::vector<double>{0, 1, 2, 3}, "-", Range::non_negative(),
           "The wet edges in panel order (edge k from vertex k to k + 1), each cut along its direction; default the "
-          "rectangle's front, bottom and back.");
+          "rectangle's front, bottom, back and top (the flume cuts a panel on every face beside water or air).");
   s.real("dem.panels.dx", 0.02, "m", Range::positive(),
          "Flume cell width along the caisson: an edge more horizontal than vertical is cut into round(length / dx) "
          "equal panels (the paper's grid: 0.02).");

@@ -2,7 +2,7 @@
 """Write a flume.h5 /interface record (DESIGN.md section 4) for DEM replay tests, and optionally a
 coupled run's folder (flume.h5, coupling.h5 with /windows, run.h5 with external links).
 
-usage: make_interface.py OUT_DIR --rect X0 Y0 B H [--dx 0.02] [--dy 0.02] [--edges 0 1 2]
+usage: make_interface.py OUT_DIR --rect X0 Y0 B H [--dx 0.02] [--dy 0.02] [--edges 0 1 2 3]
          (--hydrostatic FRONT_LEVEL BACK_LEVEL [--rho 1000 --g 9.81] --times T0 T1 ... |
           --front T:P ...)  [--windows DT:SUBSTEPS ...] [--shift DX DY]
 
@@ -47,7 +47,7 @@ def main():
     p.add_argument('--rect', nargs=4, type=float, required=True)
     p.add_argument('--dx', type=float, default=0.02)
     p.add_argument('--dy', type=float, default=0.02)
-    p.add_argument('--edges', nargs='+', type=int, default=[0, 1, 2])
+    p.add_argument('--edges', nargs='+', type=int, default=[0, 1, 2, 3])
     p.add_argument('--hydrostatic', nargs=2, type=float)
     p.add_argument('--rho', type=float, default=1000.0)
     p.add_argument('--g', type=float, default=9.81)

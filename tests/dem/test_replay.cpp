@@ -149,9 +149,9 @@ TEST(Replay, PanelsThatAreNotTheCaissonsAreRefused) {
   };
   const std::vector<Bad> bad = {
       {"shifted", " --shift 0.03 0", "panel 0: at (0.03, 0.39) in the file, (0, 0.39) from the case: 0.03 m apart"},
-      {"coarse", " --dx 0.04 --dy 0.04", "the file has 30 panels, the case's caisson 60"},
-      {"order", " --edges 1 0 2", "panel 0: normal (0, -1) in the file, (-1, 0) from the case"},
-      {"top", " --edges 0 1 2 3", "the file has 80 panels, the case's caisson 60"}};
+      {"coarse", " --dx 0.04 --dy 0.04", "the file has 40 panels, the case's caisson 80"},
+      {"order", " --edges 1 0 2 3", "panel 0: normal (0, -1) in the file, (-1, 0) from the case"},
+      {"no_top", " --edges 0 1 2", "the file has 60 panels, the case's caisson 80"}};
   for (const Bad& b : bad) {
     ASSERT_EQ(sh(kMake + kOut + "/" + b.name + kRect + kPulse + b.args).code, 0);
     const Result r =
@@ -162,9 +162,9 @@ TEST(Replay, PanelsThatAreNotTheCaissonsAreRefused) {
   }
   ASSERT_EQ(sh(kMake + kOut + "/within" + kRect + kPulse + " --shift 0.009 -0.004").code, 0);
   EXPECT_EQ(sh(dem_run("sliding_block.toml", "within_run/dem.h5", "--replay " + kOut + "/within/flume.h5")).code, 0);
-  // the case's top face wet too (dem.panels.edges): then the 80-panel file is the caisson's
-  EXPECT_EQ(sh(dem_run("sliding_block.toml", "top_run/dem.h5",
-                       "--replay " + kOut + "/top/flume.h5 --set 'dem.panels.edges=[0, 1, 2, 3]'"))
+  // a case whose top face is dry (dem.panels.edges without the top): then the 60-panel file is the caisson's
+  EXPECT_EQ(sh(dem_run("sliding_block.toml", "no_top_run/dem.h5",
+                       "--replay " + kOut + "/no_top/flume.h5 --set 'dem.panels.edges=[0, 1, 2]'"))
                 .code,
             0);
 }

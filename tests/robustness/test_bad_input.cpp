@@ -92,19 +92,21 @@ void flume_like_h5(const fs::path& dir) {
   f.write("/grid/yf", xf);
 }
 
-/// A flume.h5 /interface of the sliding block's caisson (60 panels: front, bottom, back at 0.02 m)
-/// at the times 0 and 2 s, pressure `p` on every panel (`p_bad` on panel 7 at the second time).
+/// A flume.h5 /interface of the sliding block's caisson (80 panels: front, bottom, back, top at
+/// 0.02 m) at the times 0 and 2 s, pressure `p` on every panel (`p_bad` on panel 7 at the second
+/// time).
 void interface_h5(const fs::path& dir, double p_bad) {
   cosim::h5::File f((dir / "flume.h5").string(), "# test");
   std::vector<double> panels;
   for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.0, 0.39 - 0.02 * k, -1.0, 0.0, 0.02});
   for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.01 + 0.02 * k, 0.0, 0.0, -1.0, 0.02});
   for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.4, 0.01 + 0.02 * k, 1.0, 0.0, 0.02});
-  std::vector<double> time{0.0, 2.0}, pressure(120, 100.0);
-  pressure[67] = p_bad;
-  f.write("/interface/panels", panels, {60, 5});
+  for (int k = 0; k < 20; ++k) panels.insert(panels.end(), {0.39 - 0.02 * k, 0.4, 0.0, 1.0, 0.02});
+  std::vector<double> time{0.0, 2.0}, pressure(160, 100.0);
+  pressure[87] = p_bad;
+  f.write("/interface/panels", panels, {80, 5});
   f.write("/interface/time", time);
-  f.write("/interface/pressure", pressure, {2, 60});
+  f.write("/interface/pressure", pressure, {2, 80});
 }
 
 /// /particles/state of 2 discs where /particles/shape has 1.
@@ -718,7 +720,7 @@ std::vector<BadInput> classes() {
        .code = kBad,
        .fragments = {"dem run --replay {dir}/flume.h5: its panels are not the case's caisson panels (from the caisson "
                      "rectangle (",
-                     "the file has 60 panels, the case's caisson 50"},
+                     "the file has 80 panels, the case's caisson 60"},
        .prepare = [](const fs::path& d) { interface_h5(d, 100.0); },
        .replay = "{dir}/flume.h5"},
       {.name = "replay_outside_the_record",
