@@ -3,7 +3,7 @@ target_link_libraries(dem_schema PUBLIC cosim_shared)
 
 # The solver core: plain structs in, no case loader, no HDF5 (tests and benches build on it alone).
 add_library(dem_core STATIC
-  model.cpp contact_law.cpp neighbor_list.cpp contact_forces.cpp gravity.cpp forcing.cpp
+  model.cpp contact_law.cpp neighbor_list.cpp contact_forces.cpp contact_superquadric.cpp gravity.cpp forcing.cpp
   integrate.cpp stability.cpp simulation.cpp scenes.cpp start_overlap.cpp)
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_core PRIVATE cosim_flags)

@@ -6,48 +6,13 @@
 #include <omp.h>
 #endif
 
-#include "law/dashpot.hpp"
-#include "law/divider.hpp"
-#include "law/normal_linear.hpp"
-#include "law/tangential_slider.hpp"
+#include "contact_kernel.hpp"
 
 namespace dem {
 
 namespace {
 
-/// The composed contact law for one closed contact: normal spring, normal dashpot, divider,
-/// tangential spring with slider. delta: overlap (m); v_n: overlap rate (m/s); v_s: tangential
-/// slip rate at the contact (m/s). Returns false when the contact is open (eq. 19).
-inline bool contact_law(const PairLaw& L, double delta, double v_n, double v_s, double dt, double& e_s, double& f_n,
-                        double& f_s) {
-  // NormalModel::Hertz is refused when the case is read (a slot): only the linear law runs here.
-  const double e_n = law::normal_linear(L.k_n, delta);
-  if (law::divider_open(e_n)) {
-    e_s = 0.0;
-    return false;
-  }
-  f_n = e_n + law::dashpot(L.c_n, v_n);
-  if (law::divider_clamp(L.divider, f_n)) {
-    e_s = 0.0;
-    f_s = 0.0;
-    return true;
-  }
-  f_s = L.tangential == TangentialModel::LinearSlider
-            ? law::tangential_slider(L.k_s, L.c_s, L.friction, e_n, v_s, dt, e_s)
-            : 0.0;
-  return true;
-}
-
-struct Context {
-  Particles& p;
-  const std::vector<Segment>& walls;
-  const PairLaws& laws;
-  NeighborList& nl;
-  double dt;
-  ThreadForces& scratch;
-  int threads;
-  ContactStats stats;
-};
+using namespace contact;
 
 /// Disc-disc pairs k in [begin, end): delta_n = R_i + R_j - |x_j - x_i| (eq. 9),
 /// n = (x_j - x_i)/|x_j - x_i|; forces and torques added to fx, fy, tq (the particles' own
@@ -171,10 +136,12 @@ void disc_segment(Context& c) {
 }
 
 using ListKernel = void (*)(Context&);
-// [ShapeKind][ShapeKind]: the kernel for each shape pair's candidate list (nullptr: no such list).
+// [ShapeKind][ShapeKind]: the kernel for each shape pair's candidate list (nullptr: no such list;
+// a superquadric-disc pair is one list, in the superquadric's row).
 constexpr ListKernel kKernels[kShapeKinds][kShapeKinds] = {
-    /* Disc    */ {disc_disc, disc_segment},
-    /* Segment */ {nullptr, nullptr},  // walls never touch walls
+    /* Disc         */ {disc_disc, nullptr, disc_segment},
+    /* Superquadric */ {sq_disc, sq_sq, sq_segment},
+    /* Segment      */ {nullptr, nullptr, nullptr},  // walls never touch walls
 };
 
 }  // namespace
@@ -187,7 +154,10 @@ void ThreadForces::resize(int threads, std::size_t n) {
 ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws, NeighborList& nl,
                             double dt, ThreadForces& scratch, int threads) {
   Context c{p, walls, laws, nl, dt, scratch, threads, {}};
-  for (int a = 0; a < kShapeKinds; ++a)
+  // A disc-only scene runs the disc row only (no superquadric code, DESIGN.md section 3).
+  const int kinds = p.shapes.empty() ? 1 : kShapeKinds;
+  if (kinds > 1) superquadric_orientations(c);
+  for (int a = 0; a < kinds; ++a)
     for (int b = 0; b < kShapeKinds; ++b)
       if (kKernels[a][b]) kKernels[a][b](c);
   return c.stats;

@@ -13,13 +13,17 @@ namespace dem {
 
 struct ContactStats {
   long contacts = 0;               // closed contacts this step
-  double max_overlap_ratio = 0.0;  // largest delta_n / (smaller diameter of the pair)
+  double max_overlap_ratio = 0.0;  // largest delta_n / (smaller diameter of the pair; a superquadric's 2 min(a, b))
+  long sq_searches = 0;            // contact-point searches of superquadric pairs (two per closed sq-sq pair)
+  long sq_iterations = 0;          // their Newton iterations
+  long sq_fallbacks = 0;           // searches that fell back to sampling
 };
 
 /// Per-thread force accumulators for the OpenMP contact loop (one array per disc and thread,
 /// allocated once per size; not per contact).
 struct ThreadForces {
   std::vector<std::vector<double>> fx, fy, torque;
+  std::vector<double> sq_cos, sq_sin;  // cos and sin of each superquadric's angle this step
   void resize(int threads, std::size_t n);
 };
 

@@ -26,6 +26,15 @@ void set_weight(Particles& p, Bodies& b, const Settings& s) {
       fx[i] = m * s.gx;
       fy[i] = m * s.gy;
     }
+    // Superquadrics displace their own area, not pi R^2 of their bounding circle.
+    const SuperquadricShapes& S = p.shapes;
+    for (std::size_t k = 0; k < S.size(); ++k) {
+      const auto i = static_cast<std::size_t>(S.particle[k]);
+      if (!(inv_mass[i] > 0.0) || !(p.y[i] < s.still_water_level)) continue;
+      const double dm = buoy * p.radius[i] * p.radius[i] - s.water_density * S.area[k] * s.thickness;
+      fx[i] += dm * s.gx;
+      fy[i] += dm * s.gy;
+    }
   }
   std::fill(p.torque.begin(), p.torque.end(), 0.0);
   for (std::size_t k = 0; k < b.size(); ++k) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numbers>
 
+#include "superquadric.hpp"
+
 namespace dem {
 
 std::size_t Particles::add(double x0, double y0, double r, double m, int mat, std::uint8_t fl, int body_id) {
@@ -18,6 +20,7 @@ std::size_t Particles::add(double x0, double y0, double r, double m, int mat, st
   material.push_back(mat);
   body.push_back(body_id);
   flags.push_back(fl);
+  if (!shapes.of_particle.empty()) shapes.of_particle.push_back(-1);
   return x.size() - 1;
 }
 
@@ -51,6 +54,23 @@ std::size_t Scene::add_disc(double x, double y, double d, int mat, std::uint8_t 
   const double r = 0.5 * d;
   const double m = materials[static_cast<std::size_t>(mat)].density * std::numbers::pi * r * r * settings.thickness;
   const std::size_t i = particles.add(x, y, r, m, mat, flags);
+  bodies.member_dx.push_back(0), bodies.member_dy.push_back(0), bodies.member_dtheta.push_back(0);
+  return i;
+}
+
+std::size_t Scene::add_superquadric(double x, double y, double theta, double a, double b, double n, int mat,
+                                    std::uint8_t fl) {
+  const double rho = materials[static_cast<std::size_t>(mat)].density * settings.thickness;
+  const double A = sq::area(a, b, n), m = rho * A;
+  const std::size_t i = particles.add(x, y, sq::bounding_radius(a, b, n), m, mat, fl);
+  Particles& p = particles;
+  p.theta[i] = theta;
+  if (p.inv_inertia[i] > 0) p.inv_inertia[i] = 1.0 / (rho * sq::polar_moment(a, b, n));
+  SuperquadricShapes& S = p.shapes;
+  if (S.of_particle.empty()) S.of_particle.assign(p.size(), -1);
+  S.of_particle[i] = static_cast<int>(S.size());
+  S.particle.push_back(static_cast<int>(i));
+  S.a.push_back(a), S.b.push_back(b), S.n.push_back(n), S.area.push_back(A);
   bodies.member_dx.push_back(0), bodies.member_dy.push_back(0), bodies.member_dtheta.push_back(0);
   return i;
 }

@@ -17,8 +17,21 @@
 namespace dem {
 
 /// Shape kinds of the narrow phase (the [kind][kind] table of list kernels in contact_forces.cpp).
-enum class ShapeKind : std::uint8_t { Disc = 0, Segment = 1 };
-inline constexpr int kShapeKinds = 2;
+enum class ShapeKind : std::uint8_t { Disc = 0, Superquadric = 1, Segment = 2 };
+inline constexpr int kShapeKinds = 3;
+
+/// The superquadric shapes (superquadric.hpp) of the particles that have one; the others are
+/// discs. Empty, and never read, in a disc-only scene (DESIGN.md section 3). 4 doubles + 1 int
+/// per superquadric, 1 int per particle once there is one.
+struct SuperquadricShapes {
+  std::vector<int> of_particle;  // particle -> index here, -1 for a disc; empty while there is none
+  std::vector<int> particle;     // index here -> particle
+  std::vector<double> a, b, n;   // half-axes (m), exponent (-)
+  std::vector<double> area;      // m^2 (for the buoyancy)
+  std::size_t size() const { return a.size(); }
+  bool empty() const { return a.empty(); }
+  bool is_sq(std::size_t i) const { return !of_particle.empty() && of_particle[i] >= 0; }
+};
 
 /// Per-disc flags (cold in meaning, but read in the integration loop, hence one byte).
 enum ParticleFlag : std::uint8_t {
@@ -38,6 +51,7 @@ struct Particles {
   std::vector<int> material;                  // index into Scene::materials
   std::vector<int> body;                      // rigid body id, -1 for a free disc
   std::vector<std::uint8_t> flags;            // ParticleFlag bits
+  SuperquadricShapes shapes;                  // radius is then the bounding circle's
 
   std::size_t size() const { return x.size(); }
   /// Append a disc of radius r and the given mass (kg per thickness); inertia m r^2 / 2.
@@ -107,8 +121,8 @@ struct Scene {
   Particles particles;
   Bodies bodies;
   std::vector<Segment> walls;
-  /// Tangential springs to start from (a restart): disc-disc (i < j) and disc-wall (j = wall
-  /// segment), e_s in N.
+  /// Tangential springs to start from (a restart): particle pairs (i < j, any shapes) and
+  /// particle-wall (j = wall segment), e_s in N.
   struct Spring {
     int i, j;
     double e_s;
@@ -122,6 +136,10 @@ struct Scene {
   int add_material(const std::string& name, double density);
   /// A disc of diameter d of material `mat`, mass from the density and thickness.
   std::size_t add_disc(double x, double y, double d, int mat, std::uint8_t flags = 0);
+  /// A superquadric (a, b, n) of material `mat` at (x, y) turned by theta; mass and moment of
+  /// inertia from its exact area and polar moment (REFERENCES 6.4), the density and thickness.
+  std::size_t add_superquadric(double x, double y, double theta, double a, double b, double n, int mat,
+                               std::uint8_t flags = 0);
   /// A rigid body from member discs given in world coordinates (x, y, d); mass, centre and
   /// inertia of the real body are given (they are not the sums over the members).
   int add_body(const std::string& name, const std::vector<double>& mx, const std::vector<double>& my,

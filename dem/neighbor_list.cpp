@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dem {
 
@@ -19,36 +20,75 @@ double segment_distance2(const Segment& s, double px, double py) {
   return dx * dx + dy * dy;
 }
 
+/// The history of pair m of `now` from pair k of `old`: the spring, and the warm starts.
+inline void copy_state(const DiscPairs& old, std::size_t k, DiscPairs& now, std::size_t m) { now.e_s[m] = old.e_s[k]; }
+inline void copy_state(const WallPairs& old, std::size_t k, WallPairs& now, std::size_t m) { now.e_s[m] = old.e_s[k]; }
+inline void copy_state(const SqPairs& old, std::size_t k, SqPairs& now, std::size_t m) {
+  now.e_s[m] = old.e_s[k], now.phi_i[m] = old.phi_i[k], now.phi_j[m] = old.phi_j[k];
+}
+
 /// Copy the history of pairs present in both sorted lists (merge walk on the pair key).
 template <class List, class Other>
 void carry_history(const List& old, List& now, const std::vector<int>& old_b, const Other& now_b) {
   std::size_t k = 0;
   for (std::size_t m = 0; m < now.size(); ++m) {
     while (k < old.size() && (old.i[k] < now.i[m] || (old.i[k] == now.i[m] && old_b[k] < now_b[m]))) ++k;
-    if (k < old.size() && old.i[k] == now.i[m] && old_b[k] == now_b[m]) now.e_s[m] = old.e_s[k];
+    if (k < old.size() && old.i[k] == now.i[m] && old_b[k] == now_b[m]) copy_state(old, k, now, m);
   }
+}
+
+void clear(DiscPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(); }
+void clear(WallPairs& l) { l.i.clear(), l.w.clear(), l.e_s.clear(); }
+void clear(SqPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(), l.phi_i.clear(), l.phi_j.clear(); }
+void reset_state(DiscPairs& l) { l.e_s.assign(l.size(), 0.0); }
+void reset_state(WallPairs& l) { l.e_s.assign(l.size(), 0.0); }
+void reset_state(SqPairs& l) {
+  l.e_s.assign(l.size(), 0.0);
+  l.phi_i.assign(l.size(), std::numeric_limits<double>::quiet_NaN());
+  l.phi_j.assign(l.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace
 
 namespace {
-/// Fill a pair list from unsorted (i, other, e_s) rows, sorted by (i, other) as build() keeps it.
-template <class List>
-void fill_sorted(List& list, std::vector<int>& other, const std::vector<int>& i, const std::vector<int>& o,
-                 const std::vector<double>& e_s) {
+/// The order of unsorted (i, other) rows sorted by (i, other), as build() keeps its lists.
+std::vector<std::size_t> sorted_order(const std::vector<int>& i, const std::vector<int>& o) {
   std::vector<std::size_t> order(i.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return i[a] < i[b] || (i[a] == i[b] && o[a] < o[b]); });
-  list.i.clear(), other.clear(), list.e_s.clear();
-  for (std::size_t k : order) list.i.push_back(i[k]), other.push_back(o[k]), list.e_s.push_back(e_s[k]);
+  return order;
+}
+template <class List>
+void push(List& l, std::vector<int>& other, int i, int o, double e_s) {
+  l.i.push_back(i), other.push_back(o), l.e_s.push_back(e_s);
 }
 }  // namespace
 
-void NeighborList::seed(const std::vector<int>& i, const std::vector<int>& j, const std::vector<double>& e_s,
-                        const std::vector<int>& wi, const std::vector<int>& w, const std::vector<double>& we_s) {
-  fill_sorted(discs, discs.j, i, j, e_s);
-  fill_sorted(walls, walls.w, wi, w, we_s);
+void NeighborList::seed(const Particles& p, const std::vector<int>& i, const std::vector<int>& j,
+                        const std::vector<double>& e_s, const std::vector<int>& wi, const std::vector<int>& w,
+                        const std::vector<double>& we_s) {
+  clear(discs), clear(walls), clear(sq_sq), clear(sq_disc), clear(sq_walls);
+  const int n = static_cast<int>(p.size());
+  for (std::size_t k : sorted_order(i, j)) {
+    if (i[k] < 0 || j[k] < 0 || i[k] >= n || j[k] >= n) continue;  // rows beyond the particles are dropped
+    const bool a = p.shapes.is_sq(std::size_t(i[k])), b = p.shapes.is_sq(std::size_t(j[k]));
+    if (a && b)
+      push(sq_sq, sq_sq.j, i[k], j[k], e_s[k]);
+    else if (a || b)
+      push(sq_disc, sq_disc.j, i[k], j[k], e_s[k]);
+    else
+      push(discs, discs.j, i[k], j[k], e_s[k]);
+  }
+  for (std::size_t k : sorted_order(wi, w)) {
+    if (wi[k] < 0 || wi[k] >= n) continue;
+    if (p.shapes.is_sq(std::size_t(wi[k])))
+      push(sq_walls, sq_walls.w, wi[k], w[k], we_s[k]);
+    else
+      push(walls, walls.w, wi[k], w[k], we_s[k]);
+  }
+  sq_sq.phi_i.assign(sq_sq.size(), std::numeric_limits<double>::quiet_NaN()), sq_sq.phi_j = sq_sq.phi_i;
+  sq_disc.phi_i.assign(sq_disc.size(), std::numeric_limits<double>::quiet_NaN()), sq_disc.phi_j = sq_disc.phi_i;
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {
@@ -70,8 +110,13 @@ void NeighborList::build(const Particles& p, const std::vector<Segment>& segs, d
   const int n = static_cast<int>(p.size());
   std::swap(old_discs_, discs);
   std::swap(old_walls_, walls);
-  discs.i.clear(), discs.j.clear(), discs.e_s.clear();
-  walls.i.clear(), walls.w.clear(), walls.e_s.clear();
+  clear(discs), clear(walls);
+  const SuperquadricShapes& shapes = p.shapes;
+  const bool with_sq = !shapes.empty();  // a disc-only scene never touches the lists below
+  if (with_sq) {
+    std::swap(old_sq_sq_, sq_sq), std::swap(old_sq_disc_, sq_disc), std::swap(old_sq_walls_, sq_walls);
+    clear(sq_sq), clear(sq_disc), clear(sq_walls);
+  }
   x_ref_ = p.x;
   y_ref_ = p.y;
   ++builds_;
@@ -120,23 +165,36 @@ void NeighborList::build(const Particles& p, const std::vector<Segment>& segs, d
         }
       }
     std::sort(candidates_.begin(), candidates_.end());
+    const bool sq_i = with_sq && shapes.of_particle[i] >= 0;
     for (int j : candidates_) {
-      discs.i.push_back(i);
-      discs.j.push_back(j);
+      const bool sq_j = with_sq && shapes.of_particle[j] >= 0;
+      // i < j in every list (the pair key of carry_history); the kernel finds which is which
+      if (!sq_i && !sq_j) {
+        discs.i.push_back(i), discs.j.push_back(j);
+      } else {
+        SqPairs& q = sq_i && sq_j ? sq_sq : sq_disc;
+        q.i.push_back(i), q.j.push_back(j);
+      }
     }
     if (immobile(p, i)) continue;
+    WallPairs& wl = sq_i ? sq_walls : walls;
     for (int w = 0; w < static_cast<int>(segs.size()); ++w) {
       const double reach = p.radius[i] + skin;
       if (segment_distance2(segs[w], p.x[i], p.y[i]) < reach * reach) {
-        walls.i.push_back(i);
-        walls.w.push_back(w);
+        wl.i.push_back(i);
+        wl.w.push_back(w);
       }
     }
   }
-  discs.e_s.assign(discs.size(), 0.0);
-  walls.e_s.assign(walls.size(), 0.0);
+  reset_state(discs), reset_state(walls);
   carry_history(old_discs_, discs, old_discs_.j, discs.j);
   carry_history(old_walls_, walls, old_walls_.w, walls.w);
+  if (with_sq) {
+    reset_state(sq_sq), reset_state(sq_disc), reset_state(sq_walls);
+    carry_history(old_sq_sq_, sq_sq, old_sq_sq_.j, sq_sq.j);
+    carry_history(old_sq_disc_, sq_disc, old_sq_disc_.j, sq_disc.j);
+    carry_history(old_sq_walls_, sq_walls, old_sq_walls_.w, sq_walls.w);
+  }
 }
 
 }  // namespace dem

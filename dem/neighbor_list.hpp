@@ -20,7 +20,18 @@ struct DiscPairs {
   std::size_t size() const { return i.size(); }
 };
 
-/// Disc-wall candidate pairs (disc i, wall w), with their tangential spring history.
+/// Candidate pairs with a superquadric (superquadric-superquadric, superquadric-disc), i < j,
+/// with their tangential spring history and the warm starts of the contact-point search:
+/// the polar angle (rad, in the particle's frame) of i's and j's last contact points (NaN: none;
+/// of a superquadric-disc pair only the superquadric's, in phi_i).
+struct SqPairs {
+  std::vector<int> i, j;
+  std::vector<double> e_s;           // N
+  std::vector<double> phi_i, phi_j;  // rad
+  std::size_t size() const { return i.size(); }
+};
+
+/// Particle-wall candidate pairs (disc or superquadric i, wall w), with their tangential spring history.
 struct WallPairs {
   std::vector<int> i, w;
   std::vector<double> e_s;  // N
@@ -32,14 +43,17 @@ class NeighborList {
   /// Build (or rebuild) from the current positions; history of pairs that persist is kept.
   void build(const Particles& p, const std::vector<Segment>& walls, double skin);
   /// Contact history to start from (a restart): given before the first build, kept by it for
-  /// the pairs it finds. Pairs with i < j.
-  void seed(const std::vector<int>& i, const std::vector<int>& j, const std::vector<double>& e_s,
+  /// the pairs it finds. Pairs with i < j, put into the list of their shapes' kinds.
+  void seed(const Particles& p, const std::vector<int>& i, const std::vector<int>& j, const std::vector<double>& e_s,
             const std::vector<int>& wi, const std::vector<int>& w, const std::vector<double>& we_s);
   /// True when some disc moved more than skin/2 since the last build (or nothing was built).
   bool needs_rebuild(const Particles& p) const;
 
-  DiscPairs discs;
-  WallPairs walls;
+  DiscPairs discs;  // disc-disc
+  WallPairs walls;  // disc-wall
+  // Filled only when the particles have superquadric shapes:
+  SqPairs sq_sq, sq_disc;  // superquadric-superquadric, superquadric-disc (either of i, j the superquadric)
+  WallPairs sq_walls;      // superquadric-wall
   long builds() const { return builds_; }
   double skin() const { return skin_; }
 
@@ -50,7 +64,8 @@ class NeighborList {
   // scratch kept between builds (no allocation after the first build of a given size)
   std::vector<int> cell_of_, cell_start_, cell_items_, candidates_;
   DiscPairs old_discs_;
-  WallPairs old_walls_;
+  WallPairs old_walls_, old_sq_walls_;
+  SqPairs old_sq_sq_, old_sq_disc_;
 };
 
 }  // namespace dem

@@ -18,7 +18,7 @@ Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
     std::vector<double> e_s, we_s;
     for (const Scene::Spring& s : scene_.springs) i.push_back(s.i), j.push_back(s.j), e_s.push_back(s.e_s);
     for (const Scene::Spring& s : scene_.wall_springs) wi.push_back(s.i), w.push_back(s.j), we_s.push_back(s.e_s);
-    neighbors_.seed(i, j, e_s, wi, w, we_s);
+    neighbors_.seed(scene_.particles, i, j, e_s, wi, w, we_s);
   }
 }
 

@@ -22,3 +22,6 @@ cosim_add_test(NAME test_dem_case_scene SOURCES test_case_scene.cpp LIBS dem_run
 # Guards: coincident discs, overlaps at the start, non-finite states (core and executable).
 cosim_add_test(NAME test_dem_guards SOURCES test_guards.cpp LIBS dem_core cosim_shared LABELS unit TIMEOUT 60)
 add_dependencies(test_dem_guards dem)
+
+# Superquadric stones: mass properties, contact geometry against dense sampling, dynamics.
+cosim_add_test(NAME test_dem_superquadric SOURCES test_superquadric.cpp LIBS dem_core LABELS quick TIMEOUT 300)

@@ -1,0 +1,228 @@
+// Narrow phase of the pairs with a superquadric, Amamori et al. eqs. (21)-(32): the contact
+// geometry of superquadric.hpp (contact points deepest in the other's potential, virtual contact
+// circles, eqs. 23-30), then the same composed contact law as discs (contact_kernel.hpp) with
+// the rotation part of the relative displacement taken with the arms from each centre to the
+// point the force acts at (eqs. 31-32):
+//   v_rel = (v_i + omega_i x r_i) - (v_j + omega_j x r_j),  r = m - x (m: the midpoint of the
+//   two contact points), v_n = v_rel . n (overlap rate), v_s = v_rel . t, t = (-n_y, n_x);
+//   F_i = -f_n n - f_s t, torque_i = r_i x F_i; F_j = -F_i, torque_j = r_j x F_j.
+// One force at one point, equal and opposite: momentum and angular momentum are conserved.
+//
+// Per pair: the bounding circles (the neighbour list's radius, max(a, b)) are the broad phase
+// and the first, cheapest separating test; the second is the support functions along the line
+// of the centres (h_i(u) + h_j(-u) < |x_j - x_i|: a separating axis), then the warm-started
+// search. Exponents 2 and 4 take integer powers (templates on the exponent class); any other n
+// takes std::pow.
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "contact_kernel.hpp"
+#include "superquadric.hpp"
+
+namespace dem::contact {
+
+namespace {
+
+using sq::ContactGeometry;
+using sq::Shape;
+
+/// Index 0, 1, 2 of the exponent classes 0 (any n), 2, 4.
+inline int class_index(double n) { return n == 2.0 ? 1 : n == 4.0 ? 2 : 0; }
+
+/// f(N) with N the exponent class of n as a compile-time constant (2, 4, or 0: any n).
+template <class F>
+inline bool by_class(double n, F f) {
+  if (n == 2.0) return f(std::integral_constant<int, 2>{});
+  if (n == 4.0) return f(std::integral_constant<int, 4>{});
+  return f(std::integral_constant<int, 0>{});
+}
+
+/// The support function h(u) = max over the shape of u . p, for a unit u in the shape's frame:
+/// ||(a u_x, b u_y)||_m, m = n / (n - 1) (the dual norm).
+template <int N>
+inline double support_distance(const Shape& s, double ux, double uy) {
+  double x, y;
+  sq::support<N>(s, ux, uy, x, y);
+  return ux * x + uy * y;
+}
+
+template <int Ni, int Nj>
+bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
+                    double cj, double s_j, double& phi_i, double& phi_j, ContactGeometry& g,
+                    sq::SearchCounters& count) {
+  // separating axis along the line of the centres
+  const double dx = xj - xi, dy = yj - yi, d = std::sqrt(dx * dx + dy * dy);
+  if (d > 0) {
+    const double ux = dx / d, uy = dy / d;
+    const double hi = support_distance<Ni>(si, ci * ux + s_i * uy, -s_i * ux + ci * uy);
+    const double hj = support_distance<Nj>(sj, -(cj * ux + s_j * uy), s_j * ux - cj * uy);
+    if (hi + hj < d) return false;
+  }
+  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, phi_i, phi_j, g, &count);
+}
+
+/// Dispatch on the pair's exponent classes (a switch, inlined: no indirect call per contact).
+bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj,
+                    double yj, double cj, double s_j, double& phi_i, double& phi_j, ContactGeometry& g,
+                    sq::SearchCounters& n) {
+#define DEM_SQ_CASE(A, B, NA, NB) \
+  case 3 * (A) + (B):             \
+    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, phi_i, phi_j, g, n);
+  switch (k) {
+    DEM_SQ_CASE(0, 0, 0, 0)
+    DEM_SQ_CASE(0, 1, 0, 2)
+    DEM_SQ_CASE(0, 2, 0, 4)
+    DEM_SQ_CASE(1, 0, 2, 0)
+    DEM_SQ_CASE(1, 1, 2, 2)
+    DEM_SQ_CASE(1, 2, 2, 4)
+    DEM_SQ_CASE(2, 0, 4, 0)
+    DEM_SQ_CASE(2, 1, 4, 2)
+    default:
+      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, phi_i, phi_j, g, n);
+  }
+#undef DEM_SQ_CASE
+}
+
+/// The law and the forces of one closed contact between particle i and particle j (j < 0: a
+/// wall of material mat_j, which does not move). `size` is the pair's smaller half-size (m).
+inline void apply(Context& c, int i, int j, int mat_j, const ContactGeometry& g, double size, double& e_s) {
+  Particles& p = c.p;
+  const double nx = g.nx, ny = g.ny;
+  const double rix = g.mx - p.x[i], riy = g.my - p.y[i];
+  double dvx = p.vx[i] - p.omega[i] * riy, dvy = p.vy[i] + p.omega[i] * rix;
+  double rjx = 0, rjy = 0;
+  if (j >= 0) {
+    rjx = g.mx - p.x[j], rjy = g.my - p.y[j];
+    dvx -= p.vx[j] - p.omega[j] * rjy, dvy -= p.vy[j] + p.omega[j] * rjx;
+  }
+  const double v_n = dvx * nx + dvy * ny, v_s = -dvx * ny + dvy * nx;
+  const int nm = c.laws.materials();
+  double f_n, f_s;
+  if (!contact_law(c.laws.data()[p.material[i] * nm + mat_j], g.delta, v_n, v_s, c.dt, e_s, f_n, f_s)) return;
+  const double Fx = -f_n * nx + f_s * ny, Fy = -f_n * ny - f_s * nx;
+  p.fx[i] += Fx, p.fy[i] += Fy, p.torque[i] += rix * Fy - riy * Fx;
+  if (j >= 0) p.fx[j] -= Fx, p.fy[j] -= Fy, p.torque[j] -= rjx * Fy - rjy * Fx;
+  ++c.stats.contacts;
+  c.stats.max_overlap_ratio = std::max(c.stats.max_overlap_ratio, g.delta / (2.0 * size));
+}
+
+/// What the superquadric kernels read: the particles, their shapes, cos and sin of their angles.
+struct View {
+  const Particles& p;
+  const SuperquadricShapes& S;
+  const double *cs, *sn;
+  explicit View(const Context& c) : p(c.p), S(c.p.shapes), cs(c.scratch.sq_cos.data()), sn(c.scratch.sq_sin.data()) {}
+};
+
+void add_counts(Context& c, const sq::SearchCounters& n) {
+  c.stats.sq_searches += n.calls, c.stats.sq_iterations += n.iterations, c.stats.sq_fallbacks += n.fallbacks;
+}
+
+}  // namespace
+
+void superquadric_orientations(Context& c) {
+  const Particles& p = c.p;
+  const SuperquadricShapes& S = p.shapes;
+  c.scratch.sq_cos.resize(S.size()), c.scratch.sq_sin.resize(S.size());
+  for (std::size_t k = 0; k < S.size(); ++k) {
+    const double th = p.theta[static_cast<std::size_t>(S.particle[k])];
+    c.scratch.sq_cos[k] = std::cos(th), c.scratch.sq_sin[k] = std::sin(th);
+  }
+}
+
+void sq_sq(Context& c) {
+  const View v(c);
+  const Particles& p = v.p;
+  const SuperquadricShapes& S = v.S;
+  const double *cs = v.cs, *sn = v.sn;
+  SqPairs& L = c.nl.sq_sq;
+  sq::SearchCounters count;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    const int i = L.i[k], j = L.j[k];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
+    if (dx * dx + dy * dy >= rs * rs) {  // bounding circles apart
+      L.e_s[k] = 0.0;
+      continue;
+    }
+    const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
+    const Shape si{S.a[a], S.b[a], S.n[a]}, sj{S.a[b], S.b[b], S.n[b]};
+    ContactGeometry g;
+    if (!sq_sq_dispatch(3 * class_index(si.n) + class_index(sj.n), si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j],
+                        cs[b], sn[b], L.phi_i[k], L.phi_j[k], g, count)) {
+      L.e_s[k] = 0.0;
+      continue;
+    }
+    apply(c, i, j, p.material[j], g, std::min({si.a, si.b, sj.a, sj.b}), L.e_s[k]);
+  }
+  add_counts(c, count);
+}
+
+void sq_disc(Context& c) {
+  const View v(c);
+  const Particles& p = v.p;
+  const SuperquadricShapes& S = v.S;
+  const double *cs = v.cs, *sn = v.sn;
+  SqPairs& L = c.nl.sq_disc;
+  sq::SearchCounters count;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    // the superquadric first: i, with the disc j
+    const bool first = S.of_particle[L.i[k]] >= 0;
+    const int i = first ? L.i[k] : L.j[k], j = first ? L.j[k] : L.i[k];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= rs * rs) {
+      L.e_s[k] = 0.0;
+      continue;
+    }
+    const auto a = static_cast<std::size_t>(S.of_particle[i]);
+    const Shape si{S.a[a], S.b[a], S.n[a]};
+    const double R = p.radius[j];
+    ContactGeometry g;
+    const bool closed = by_class(si.n, [&](auto N) {
+      const double d = std::sqrt(d2), ux = dx / d, uy = dy / d;  // separating axis: h_i(u) + R < d
+      return !(d > 0 && support_distance<N>(si, cs[a] * ux + sn[a] * uy, -sn[a] * ux + cs[a] * uy) + R < d) &&
+             sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.phi_i[k], g, &count);
+    });
+    if (!closed) {
+      L.e_s[k] = 0.0;
+      continue;
+    }
+    apply(c, i, j, p.material[j], g, std::min({si.a, si.b, R}), L.e_s[k]);
+  }
+  add_counts(c, count);
+}
+
+void sq_segment(Context& c) {
+  const View v(c);
+  const Particles& p = v.p;
+  const SuperquadricShapes& S = v.S;
+  const double *cs = v.cs, *sn = v.sn;
+  WallPairs& L = c.nl.sq_walls;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    const int i = L.i[k];
+    const Segment& w = c.walls[static_cast<std::size_t>(L.w[k])];
+    // the closest point q of the segment to the centre gives the wall's normal, as for a disc
+    const double ex = w.x1 - w.x0, ey = w.y1 - w.y0, len2 = ex * ex + ey * ey;
+    const double u = len2 > 0 ? std::clamp(((p.x[i] - w.x0) * ex + (p.y[i] - w.y0) * ey) / len2, 0.0, 1.0) : 0.0;
+    const double qx = w.x0 + u * ex, qy = w.y0 + u * ey, dx = qx - p.x[i], dy = qy - p.y[i];
+    const double d2 = dx * dx + dy * dy, R = p.radius[i];
+    if (d2 >= R * R || d2 == 0.0 || (u <= 0.0 && w.shared_start)) {
+      L.e_s[k] = 0.0;
+      continue;
+    }
+    const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
+    const auto a = static_cast<std::size_t>(S.of_particle[i]);
+    const Shape si{S.a[a], S.b[a], S.n[a]};
+    ContactGeometry g;
+    const bool closed = by_class(
+        si.n, [&](auto N) { return sq::contact_sq_wall<N>(si, p.x[i], p.y[i], cs[a], sn[a], qx, qy, nx, ny, g); });
+    if (!closed) {
+      L.e_s[k] = 0.0;
+      continue;
+    }
+    apply(c, i, -1, w.material, g, std::min(si.a, si.b), L.e_s[k]);
+  }
+}
+
+}  // namespace dem::contact

@@ -1,0 +1,312 @@
+// Superquadric (superellipse) particles: shape, mass properties and contact geometry,
+// Amamori et al. eqs. (21)-(30).
+//   Shape (21), in the particle's frame (x along its axis at angle theta):
+//     (|x|/a)^n + (|y|/b)^n = 1,  a, b half-axes (m), n >= 2 (2: an ellipse; large n: a rectangle).
+//   Geometric potential (22): F(x, y) = (|x|/a)^n + (|y|/b)^n - 1, < 0 inside, > 0 outside.
+//   Surface by the polar angle phi: p(phi) = r(phi) (cos phi, sin phi),
+//     r(phi) = ((|cos phi|/a)^n + (|sin phi|/b)^n)^(-1/n), smooth for n >= 2 (a parameter of the
+//     usual kind, x = a cos^(2/n) t, has an infinite derivative at a face centre when n > 2).
+//   Contact point (23)-(25): the point of i's surface deepest in j's potential, min over phi of
+//     F_j(p_i(phi)) with p_i moved into j's frame (24); and the same with i and j swapped. No
+//     negative value: no contact.
+//   Curvature radius (26) and normal (27) at a surface point, from the potential's derivatives:
+//     rho = |grad F|^3 / (F_y^2 F_xx + F_x^2 F_yy) (F_xy = 0), n = grad F / |grad F|. Where n > 2
+//     rho is infinite at a face centre (F_xx = 0 there): it is capped at kRhoCap x max(a, b).
+//   Virtual contact circles (28)-(29): centres c = p - rho n, overlap delta_n = rho_i + rho_j - d,
+//     d = |c_j - c_i|; the force acts along c_j - c_i (eq. 30), applied at one point, the midpoint
+//     of the two contact points, so that the pair's forces are equal, opposite and collinear and
+//     angular momentum is conserved.
+//   Against a disc (its own circle) the point of the superquadric closest to the disc's centre is
+//   the deepest in the disc's potential; against a wall (a half-plane) the deepest point is the
+//   support point in the wall's direction, in closed form (support()).
+// Mass properties (REFERENCES 6.4): area A = 4ab G(1+1/n)^2 / G(1+2/n), polar moment
+//   J = (4/3) G(1+1/n) G(1+3/n) / G(1+4/n) (a b^3 + a^3 b), G the Gamma function.
+// Units: m, rad; the potential is dimensionless.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace dem::sq {
+
+/// Cap of the curvature radius, as a multiple of the particle's larger half-axis. Large enough
+/// that the line of the circles' centres stays within 1/200 rad of a flat face's normal for
+/// contact points a particle size apart; the overlap's cancellation error (eps rho / delta) stays
+/// below 1e-9 for overlaps above 1e-5 of the size.
+inline constexpr double kRhoCap = 100.0;
+/// Exponents accepted from input (a larger n is a rectangle to 3 % of its corner, and its
+/// powers lose precision).
+inline constexpr double kMinExponent = 2.0, kMaxExponent = 20.0;
+/// Largest aspect ratio max(a, b) / min(a, b) accepted from input.
+inline constexpr double kMaxAspect = 10.0;
+
+struct Shape {
+  double a, b, n;  // half-axes (m), exponent (-)
+};
+
+/// Area (m^2) of the shape (REFERENCES 6.4).
+inline double area(double a, double b, double n) {
+  const double g1 = std::tgamma(1.0 + 1.0 / n);
+  return 4.0 * a * b * g1 * g1 / std::tgamma(1.0 + 2.0 / n);
+}
+/// Polar moment of area J = I_xx + I_yy (m^4) about the centre (REFERENCES 6.4).
+inline double polar_moment(double a, double b, double n) {
+  const double c = 4.0 / 3.0 * std::tgamma(1.0 + 1.0 / n) * std::tgamma(1.0 + 3.0 / n) / std::tgamma(1.0 + 4.0 / n);
+  return c * (a * b * b * b + a * a * a * b);
+}
+
+/// Radius of the bounding circle, the largest |p| over the surface: max(a, b) for n = 2 only;
+/// for n > 2 the corners reach beyond (a square of n = 4: 2^(1/4) a), up to sqrt(a^2 + b^2).
+/// By 720 samples of the first quadrant and a golden-section refinement (once per particle).
+inline double bounding_radius(double a, double b, double n) {
+  auto r = [&](double t) { return std::pow(std::pow(std::cos(t) / a, n) + std::pow(std::sin(t) / b, n), -1.0 / n); };
+  const int m = 720;
+  double best = 0.0, r_best = 0.0;
+  for (int k = 0; k <= m; ++k)
+    if (const double t = 0.5 * std::numbers::pi * k / m, v = r(t); v > r_best) r_best = v, best = t;
+  const double w = 0.5 * std::numbers::pi / m, q = 0.5 * (std::sqrt(5.0) - 1.0);
+  double lo = std::max(0.0, best - w), hi = std::min(0.5 * std::numbers::pi, best + w);
+  for (int it = 0; it < 60; ++it) {
+    const double x1 = hi - q * (hi - lo), x2 = lo + q * (hi - lo);
+    (r(x1) > r(x2) ? hi : lo) = r(x1) > r(x2) ? x2 : x1;
+  }
+  return std::max({r_best, r(0.5 * (lo + hi)), a, b}) * (1.0 + 1e-12);
+}
+
+/// Exponent classes with a fast path in integer powers: 2 (an ellipse), 4; 0 is any n (std::pow).
+inline int exponent_class(double n) { return n == 2.0 ? 2 : n == 4.0 ? 4 : 0; }
+
+// Powers of v >= 0 for the exponent class N.
+template <int N>
+inline double pow_n(double v, double n) {  // v^n
+  if constexpr (N == 2) return v * v;
+  if constexpr (N == 4) return (v * v) * (v * v);
+  return std::pow(v, n);
+}
+template <int N>
+inline double pow_n1(double v, double n) {  // v^(n - 1)
+  if constexpr (N == 2) return v;
+  if constexpr (N == 4) return v * v * v;
+  return std::pow(v, n - 1.0);
+}
+template <int N>
+inline double pow_n2(double v, double n) {  // v^(n - 2)
+  if constexpr (N == 2) return 1.0;
+  if constexpr (N == 4) return v * v;
+  return std::pow(v, n - 2.0);
+}
+template <int N>
+inline double root_n(double v, double n) {  // v^(1/n)
+  if constexpr (N == 2) return std::sqrt(v);
+  if constexpr (N == 4) return std::sqrt(std::sqrt(v));
+  return std::pow(v, 1.0 / n);
+}
+template <int N>
+inline double root_n1(double v, double n) {  // v^(1/(n - 1))
+  if constexpr (N == 2) return v;
+  if constexpr (N == 4) return std::cbrt(v);
+  return std::pow(v, 1.0 / (n - 1.0));
+}
+
+/// The potential F (22) at (x, y) in the particle's frame.
+template <int N>
+inline double potential(const Shape& s, double x, double y) {
+  return pow_n<N>(std::abs(x) / s.a, s.n) + pow_n<N>(std::abs(y) / s.b, s.n) - 1.0;
+}
+
+/// The surface point in the unit direction (c, sn) from the centre: r(phi) (c, sn).
+template <int N>
+inline void surface(const Shape& s, double c, double sn, double& x, double& y) {
+  const double r = 1.0 / root_n<N>(pow_n<N>(std::abs(c) / s.a, s.n) + pow_n<N>(std::abs(sn) / s.b, s.n), s.n);
+  x = r * c, y = r * sn;
+}
+
+/// Outward unit normal (27) at the surface point (x, y), and the curvature radius (26), capped.
+template <int N>
+inline double normal_and_radius(const Shape& s, double x, double y, double& nx, double& ny) {
+  const double n = s.n, X = std::abs(x) / s.a, Y = std::abs(y) / s.b;
+  const double gx = std::copysign(n / s.a * pow_n1<N>(X, n), x), gy = std::copysign(n / s.b * pow_n1<N>(Y, n), y);
+  const double hxx = n * (n - 1.0) / (s.a * s.a) * pow_n2<N>(X, n), hyy = n * (n - 1.0) / (s.b * s.b) * pow_n2<N>(Y, n);
+  const double g2 = gx * gx + gy * gy, g = std::sqrt(g2);
+  nx = gx / g, ny = gy / g;
+  const double k = gy * gy * hxx + gx * gx * hyy, g3 = g2 * g;  // curvature = k / g^3
+  const double cap = kRhoCap * std::max(s.a, s.b);
+  return k * cap > g3 ? g3 / k : cap;
+}
+
+/// The support point: the surface point whose outward normal is the unit vector (ux, uy),
+/// the farthest in that direction: with w = (a u_x, b u_y), x = a sgn(u_x) |w_x|^(1/(n-1)) / T,
+/// T = (|w_x|^(n/(n-1)) + |w_y|^(n/(n-1)))^(1/n) (the dual norm's maximiser), likewise y.
+template <int N>
+inline void support(const Shape& s, double ux, double uy, double& x, double& y) {
+  const double wx = std::abs(s.a * ux), wy = std::abs(s.b * uy);
+  const double kx = root_n1<N>(wx, s.n), ky = root_n1<N>(wy, s.n);
+  const double T = root_n<N>(wx * kx + wy * ky, s.n);
+  x = std::copysign(s.a * kx / T, ux), y = std::copysign(s.b * ky / T, uy);
+}
+
+/// A rigid map of i's frame into j's: q = R(c, s) p + (tx, ty).
+struct Frame {
+  double c, s, tx, ty;
+};
+/// The map from the frame of a particle at (xi, yi, thi) into that of one at (xj, yj, thj).
+inline Frame relative_frame(double xi, double yi, double ci, double si, double xj, double yj, double cj, double sj) {
+  const double dx = xi - xj, dy = yi - yj;
+  // R(thi - thj) = R(-thj) R(thi)
+  return {cj * ci + sj * si, cj * si - sj * ci, cj * dx + sj * dy, -sj * dx + cj * dy};
+}
+
+/// F_j at the surface point of i in the direction (c, sn) of i's frame.
+template <int Ni, int Nj>
+inline double depth_at(const Shape& si, const Shape& sj, const Frame& f, double c, double sn) {
+  double px, py;
+  surface<Ni>(si, c, sn, px, py);
+  return potential<Nj>(sj, f.c * px - f.s * py + f.tx, f.s * px + f.c * py + f.ty);
+}
+
+/// Search statistics (for the bench and the tests): calls, Newton iterations, fallbacks.
+struct SearchCounters {
+  long calls = 0, iterations = 0, cold = 0, fallbacks = 0;
+};
+
+namespace detail {
+/// Golden-section search of g over [lo, hi] to 1e-10 rad; returns the argmin.
+template <class G>
+double golden(G g, double lo, double hi) {
+  const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), g1 = g(x1), g2 = g(x2);
+  while (hi - lo > 1e-10) {
+    if (g1 < g2)
+      hi = x2, x2 = x1, g2 = g1, x1 = hi - r * (hi - lo), g1 = g(x1);
+    else
+      lo = x1, x1 = x2, g1 = g2, x2 = lo + r * (hi - lo), g2 = g(x2);
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace detail
+
+/// The polar angle phi of i's surface point deepest in j's potential, and that potential.
+/// `phi` holds the warm start (the last step's contact point; NaN: none, then 32 samples over
+/// the whole surface pick the start). Newton's method on dg/dphi = 0 with central differences
+/// (h = 1e-4 rad, evaluated by rotating the direction, so one sincos per iteration), steps at
+/// most 0.25 rad, converged when the step is below 1e-9 rad or the predicted decrease of g below
+/// 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the
+/// overlap is not). Not converged in 12 iterations, or a concave g on the way: the fallback
+/// samples 64 points and refines the best bracket by golden section.
+template <int Ni, int Nj>
+double deepest(const Shape& si, const Shape& sj, const Frame& f, double& phi, SearchCounters* count = nullptr) {
+  auto g_at = [&](double t) { return depth_at<Ni, Nj>(si, sj, f, std::cos(t), std::sin(t)); };
+  auto sample = [&](int m, double& best) {
+    double g_best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < m; ++k) {
+      const double t = 2.0 * std::numbers::pi * k / m, g = g_at(t);
+      if (g < g_best) g_best = g, best = t;
+    }
+  };
+  if (count) ++count->calls;
+  if (!std::isfinite(phi)) {
+    if (count) ++count->cold;
+    sample(32, phi);
+  }
+  constexpr double h = 1e-4;
+  const double ch = std::cos(h), sh = std::sin(h);
+  for (int it = 0; it < 12; ++it) {
+    if (count) ++count->iterations;
+    const double c = std::cos(phi), s = std::sin(phi);
+    const double g0 = depth_at<Ni, Nj>(si, sj, f, c, s);
+    const double gp = depth_at<Ni, Nj>(si, sj, f, c * ch - s * sh, s * ch + c * sh);
+    const double gm = depth_at<Ni, Nj>(si, sj, f, c * ch + s * sh, s * ch - c * sh);
+    const double d1 = (gp - gm) / (2.0 * h), d2 = (gp - 2.0 * g0 + gm) / (h * h);
+    if (!(d2 > 0.0)) break;
+    const double step = std::clamp(-d1 / d2, -0.25, 0.25);
+    phi += step;
+    if (std::abs(step) < 1e-9 || 0.5 * std::abs(d1 * step) < 1e-14) {
+      phi = std::remainder(phi, 2.0 * std::numbers::pi);
+      return std::abs(step) < 1e-9 ? g0 : g_at(phi);
+    }
+  }
+  if (count) ++count->fallbacks;
+  double best = 0.0;
+  sample(64, best);
+  const double w = 2.0 * std::numbers::pi / 64;
+  phi = std::remainder(detail::golden(g_at, best - w, best + w), 2.0 * std::numbers::pi);
+  return g_at(phi);
+}
+
+/// A closed contact's geometry in the world frame.
+struct ContactGeometry {
+  double delta;               // m: overlap of the virtual contact circles, eq. (29)
+  double nx, ny;              // unit normal from i to j: along the line of the circles' centres
+  double mx, my;              // the point the force acts at: midpoint of the two contact points
+  double pix, piy, pjx, pjy;  // the contact points of i (deepest in j) and of j (deepest in i)
+  double rho_i, rho_j;        // m: curvature radii (capped)
+};
+
+/// Contact of the superquadrics i and j at (x, y, cos theta, sin theta); phi_i, phi_j hold and
+/// return the warm starts. Returns false (geometry untouched) when i has no point inside j.
+template <int Ni, int Nj>
+bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
+                   double cj, double s_j, double& phi_i, double& phi_j, ContactGeometry& g,
+                   SearchCounters* count = nullptr) {
+  const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
+  if (deepest<Ni, Nj>(si, sj, fij, phi_i, count) >= 0.0) return false;
+  const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
+  deepest<Nj, Ni>(sj, si, fji, phi_j, count);
+  double px, py, nx, ny;
+  surface<Ni>(si, std::cos(phi_i), std::sin(phi_i), px, py);
+  g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);
+  g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;
+  const double cix = g.pix - g.rho_i * (ci * nx - s_i * ny), ciy = g.piy - g.rho_i * (s_i * nx + ci * ny);
+  surface<Nj>(sj, std::cos(phi_j), std::sin(phi_j), px, py);
+  g.rho_j = normal_and_radius<Nj>(sj, px, py, nx, ny);
+  g.pjx = xj + cj * px - s_j * py, g.pjy = yj + s_j * px + cj * py;
+  const double cjx = g.pjx - g.rho_j * (cj * nx - s_j * ny), cjy = g.pjy - g.rho_j * (s_j * nx + cj * ny);
+  const double dx = cjx - cix, dy = cjy - ciy, d = std::sqrt(dx * dx + dy * dy);
+  g.delta = g.rho_i + g.rho_j - d;
+  g.nx = d > 0 ? dx / d : 1.0, g.ny = d > 0 ? dy / d : 0.0;
+  g.mx = 0.5 * (g.pix + g.pjx), g.my = 0.5 * (g.piy + g.pjy);
+  return true;
+}
+
+/// Contact of the superquadric i with the disc (xj, yj, R): i's point closest to the disc's
+/// centre (deepest in its potential), its circle of curvature against the disc itself.
+template <int Ni>
+bool contact_sq_disc(const Shape& si, double xi, double yi, double ci, double s_i, double xj, double yj, double R,
+                     double& phi_i, ContactGeometry& g, SearchCounters* count = nullptr) {
+  const Shape disc{R, R, 2.0};
+  const Frame f = relative_frame(xi, yi, ci, s_i, xj, yj, 1.0, 0.0);
+  if (deepest<Ni, 2>(si, disc, f, phi_i, count) >= 0.0) return false;
+  double px, py, nx, ny;
+  surface<Ni>(si, std::cos(phi_i), std::sin(phi_i), px, py);
+  g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);
+  g.rho_j = R;
+  g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;
+  const double cix = g.pix - g.rho_i * (ci * nx - s_i * ny), ciy = g.piy - g.rho_i * (s_i * nx + ci * ny);
+  const double dx = xj - cix, dy = yj - ciy, d = std::sqrt(dx * dx + dy * dy);
+  g.delta = g.rho_i + R - d;
+  g.nx = d > 0 ? dx / d : 1.0, g.ny = d > 0 ? dy / d : 0.0;
+  g.pjx = xj - R * g.nx, g.pjy = yj - R * g.ny;
+  g.mx = 0.5 * (g.pix + g.pjx), g.my = 0.5 * (g.piy + g.pjy);
+  return true;
+}
+
+/// Contact of the superquadric i with a wall through the point (qx, qy) with the unit normal
+/// (nx, ny) pointing from i's centre into the wall: i's support point in that direction,
+/// delta = its depth past the wall; the force at the midpoint of it and its foot on the wall.
+template <int Ni>
+bool contact_sq_wall(const Shape& si, double xi, double yi, double ci, double s_i, double qx, double qy, double nx,
+                     double ny, ContactGeometry& g) {
+  double px, py;
+  support<Ni>(si, ci * nx + s_i * ny, -s_i * nx + ci * ny, px, py);  // the normal in i's frame
+  g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;
+  g.delta = (g.pix - qx) * nx + (g.piy - qy) * ny;
+  if (!(g.delta > 0.0)) return false;
+  g.nx = nx, g.ny = ny;
+  g.pjx = g.pix - g.delta * nx, g.pjy = g.piy - g.delta * ny;
+  g.mx = 0.5 * (g.pix + g.pjx), g.my = 0.5 * (g.piy + g.pjy);
+  g.rho_i = g.rho_j = std::numeric_limits<double>::infinity();
+  return true;
+}
+
+}  // namespace dem::sq

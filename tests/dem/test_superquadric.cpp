@@ -1,0 +1,305 @@
+// Superquadric stones (Amamori et al. eqs. 21-32): mass properties against REFERENCES 6.4, the
+// contact-point search against brute-force dense sampling of the same definition (eqs. 23-25),
+// and the dynamics: at rest on a wall and in a pile, energy in damped and undamped collisions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "scenes.hpp"
+#include "simulation.hpp"
+#include "superquadric.hpp"
+
+namespace dem {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(Superquadric, AreaAndInertiaMatchReferences) {
+  // REFERENCES 6.4: n = 2: A = pi a b, I_xx = pi a b^3 / 4; n = 4: cA = A/(ab) = 3.708149,
+  // cI = I_xx/(a b^3) = 1.110721 (tabulated, checked by quadrature there).
+  const double a = 0.02, b = 0.012;
+  EXPECT_NEAR(sq::area(a, b, 2.0), kPi * a * b, 1e-15);
+  EXPECT_NEAR(sq::polar_moment(a, b, 2.0), kPi * a * b * (a * a + b * b) / 4.0, 1e-20);
+  EXPECT_NEAR(sq::area(a, b, 4.0) / (a * b), 3.708149, 5e-7);
+  EXPECT_NEAR(sq::polar_moment(a, b, 4.0) / (a * b * b * b + a * a * a * b), 1.110721, 5e-7);
+  // large n tends to the rectangle: A -> 4ab, J -> (4/3)(a b^3 + a^3 b)
+  EXPECT_NEAR(sq::area(a, b, 20.0) / (4 * a * b), 1.0, 0.05);
+  // the scene: mass rho A t and inertia rho J t
+  Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, 0);
+  const std::size_t i = s.add_superquadric(0, 0, 0.3, a, b, 4.0, 0);
+  EXPECT_NEAR(s.particles.mass[i], 2650 * 3.708149 * a * b, 2650 * 5e-7 * a * b);
+  EXPECT_NEAR(1.0 / s.particles.inv_inertia[i], 2650 * sq::polar_moment(a, b, 4.0), 1e-18);
+  // bounding circle: the corner of n = 4 reaches (a^-4 + b^-4)^(-1/4) (1, 1)/... ; check that
+  // no surface point lies outside it and one lies on it
+  double r_max = 0;
+  for (int k = 0; k < 100000; ++k) {
+    double x, y;
+    const double t = 2 * kPi * k / 100000;
+    sq::surface<0>({a, b, 4.0}, std::cos(t), std::sin(t), x, y);
+    r_max = std::max(r_max, std::hypot(x, y));
+  }
+  EXPECT_GE(s.particles.radius[i], r_max);
+  EXPECT_NEAR(s.particles.radius[i], r_max, 1e-9 * a);
+  EXPECT_NEAR(sq::bounding_radius(a, a, 4.0), std::pow(2.0, 0.25) * a, 1e-11 * a);  // a square's corner
+  EXPECT_NEAR(sq::bounding_radius(a, b, 2.0), a, 1e-11 * a);                        // an ellipse: max(a, b)
+}
+
+TEST(Superquadric, SupportPointIsOnTheSurfaceWithThatNormal) {
+  for (double n : {2.0, 3.3, 4.0, 8.0})
+    for (double t = 0.05; t < 2 * kPi; t += 0.37) {
+      const sq::Shape s{0.02, 0.011, n};
+      double x, y, nx, ny;
+      sq::support<0>(s, std::cos(t), std::sin(t), x, y);
+      EXPECT_NEAR(sq::potential<0>(s, x, y), 0.0, 1e-12);
+      sq::normal_and_radius<0>(s, x, y, nx, ny);
+      EXPECT_NEAR(nx, std::cos(t), 1e-9);
+      EXPECT_NEAR(ny, std::sin(t), 1e-9);
+    }
+}
+
+/// The reference contact of eqs. (23)-(29) by dense sampling: M polar angles of each surface.
+sq::ContactGeometry brute_force(const sq::Shape& si, double xi, double yi, double ti, const sq::Shape& sj, double xj,
+                                double yj, double tj, double& gmin_i, int M = 300000) {
+  auto deepest = [&](const sq::Shape& A, double xa, double ya, double ta, const sq::Shape& B, double xb, double yb,
+                     double tb, double& g_best) {
+    const sq::Frame f = sq::relative_frame(xa, ya, std::cos(ta), std::sin(ta), xb, yb, std::cos(tb), std::sin(tb));
+    double best = 0;
+    g_best = 1e300;
+    for (int k = 0; k < M; ++k) {
+      const double t = 2 * kPi * k / M, g = sq::depth_at<0, 0>(A, B, f, std::cos(t), std::sin(t));
+      if (g < g_best) g_best = g, best = t;
+    }
+    return best;
+  };
+  double gj;
+  const double pi_ = deepest(si, xi, yi, ti, sj, xj, yj, tj, gmin_i);
+  const double pj = deepest(sj, xj, yj, tj, si, xi, yi, ti, gj);
+  // the circles from the sampled points, as contact_sq_sq builds them
+  sq::ContactGeometry g{};
+  double phi_i = pi_, phi_j = pj;
+  // one Newton-free evaluation: contact_sq_sq with warm starts at the sampled optimum would
+  // refine them, so build the circles here
+  auto circle = [](const sq::Shape& s, double x0, double y0, double th, double phi, double& px, double& py, double& cx,
+                   double& cy) {
+    double lx, ly, nx, ny;
+    sq::surface<0>(s, std::cos(phi), std::sin(phi), lx, ly);
+    const double rho = sq::normal_and_radius<0>(s, lx, ly, nx, ny), c = std::cos(th), sn = std::sin(th);
+    px = x0 + c * lx - sn * ly, py = y0 + sn * lx + c * ly;
+    cx = px - rho * (c * nx - sn * ny), cy = py - rho * (sn * nx + c * ny);
+    return rho;
+  };
+  double cix, ciy, cjx, cjy;
+  g.rho_i = circle(si, xi, yi, ti, phi_i, g.pix, g.piy, cix, ciy);
+  g.rho_j = circle(sj, xj, yj, tj, phi_j, g.pjx, g.pjy, cjx, cjy);
+  g.delta = g.rho_i + g.rho_j - std::hypot(cjx - cix, cjy - ciy);
+  return g;
+}
+
+TEST(Superquadric, ContactPointAndOverlapMatchDenseSampling) {
+  // Random pairs of shapes (n 2..8, aspect 1..2, any angles) placed overlapping by 0.5-3 % of
+  // the sum of their support distances along the line of centres. Reference: 300,000 samples of
+  // each surface (resolution 2.1e-5 rad). Bound: 1 % of the overlap for the overlap and for both
+  // contact points.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double ns[] = {2.0, 2.5, 3.3, 4.0, 6.0, 8.0};
+  int tested = 0, circles_apart = 0;
+  double worst_delta = 0, worst_point = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const sq::Shape si{0.01 + 0.01 * U(rng), 0, ns[trial % 6]}, sj{0.01 + 0.01 * U(rng), 0, ns[(trial / 6) % 6]};
+    sq::Shape A = si, B = sj;
+    A.b = A.a * (0.5 + 0.5 * U(rng)), B.b = B.a * (0.5 + 0.5 * U(rng));
+    const double ti = 2 * kPi * U(rng), tj = 2 * kPi * U(rng), dir = 2 * kPi * U(rng);
+    const double ux = std::cos(dir), uy = std::sin(dir);
+    auto h = [](const sq::Shape& s, double th, double vx, double vy) {
+      const double lx = std::cos(th) * vx + std::sin(th) * vy, ly = -std::sin(th) * vx + std::cos(th) * vy;
+      double x, y;
+      sq::support<0>(s, lx, ly, x, y);
+      return lx * x + ly * y;
+    };
+    const double reach = h(A, ti, ux, uy) + h(B, tj, -ux, -uy);
+    const double d = reach * (1.0 - 0.005 - 0.025 * U(rng));
+    const double xj = d * ux, yj = d * uy;
+    double g_ref;
+    const sq::ContactGeometry ref = brute_force(A, 0, 0, ti, B, xj, yj, tj, g_ref);
+    if (!(g_ref < 0)) continue;
+    if (!(ref.delta > 0)) {  // the circles do not overlap although the shapes do (see README)
+      ++circles_apart;
+      continue;
+    }
+    double phi_i = std::nan(""), phi_j = std::nan("");
+    sq::ContactGeometry g{};
+    const bool closed = sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj),
+                                                std::sin(tj), phi_i, phi_j, g);
+    ASSERT_TRUE(closed);
+    ++tested;
+    const double e_delta = std::abs(g.delta - ref.delta) / ref.delta;
+    const double e_point =
+        std::max(std::hypot(g.pix - ref.pix, g.piy - ref.piy), std::hypot(g.pjx - ref.pjx, g.pjy - ref.pjy)) /
+        ref.delta;
+    worst_delta = std::max(worst_delta, e_delta), worst_point = std::max(worst_point, e_point);
+    EXPECT_LT(e_delta, 0.01) << "trial " << trial << " n " << A.n << ", " << B.n;
+    EXPECT_LT(e_point, 0.01) << "trial " << trial << " n " << A.n << ", " << B.n;
+    // the fast paths give the same answer as std::pow
+    if (A.n == 4.0 && B.n == 4.0) {
+      double qi = std::nan(""), qj = std::nan("");
+      sq::ContactGeometry f{};
+      sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), qi, qj, f);
+      EXPECT_NEAR(f.delta, g.delta, 1e-9 * ref.delta);
+    }
+    // warm start from the converged angles after a small move: the same answer as a cold start
+    double wi = phi_i, wj = phi_j, ci = std::nan(""), cj = std::nan("");
+    sq::ContactGeometry gw{}, gc{};
+    const double dx = 1e-3 * d * uy, dy = -1e-3 * d * ux;
+    sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti + 0.01), std::sin(ti + 0.01), B, xj + dx, yj + dy, std::cos(tj),
+                            std::sin(tj), wi, wj, gw);
+    sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti + 0.01), std::sin(ti + 0.01), B, xj + dx, yj + dy, std::cos(tj),
+                            std::sin(tj), ci, cj, gc);
+    EXPECT_NEAR(gw.delta, gc.delta, 1e-6 * ref.delta);
+  }
+  std::printf(
+      "pairs %d (and %d with the circles apart): worst overlap error %.3g %%, worst contact-point error %.3g %% of the "
+      "overlap\n",
+      tested, circles_apart, 100 * worst_delta, 100 * worst_point);
+  EXPECT_GE(tested, 25);
+}
+
+/// Kinetic energy of particle i (J per thickness) from its half-step velocities.
+double kinetic(const Simulation& sim, std::size_t i) {
+  const Particles& p = sim.particles();
+  return 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+}
+
+TEST(Superquadric, RestsOnAWall) {
+  // n = 4, a 15 mm, b 10 mm, on its long side and (turned 90 degrees) on its short side, and an
+  // ellipse; placed at the static overlap m g / k_n, with Table 1's rubble springs: after 1 s the
+  // speed stays below 1e-12 m/s and the overlap is m g / k_n (the support point is exact).
+  for (double n : {4.0, 2.0, 3.3})
+    for (double th : {0.0, kPi / 2}) {
+      Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+      // turned 90 degrees as a = 10 mm, b = 15 mm at theta = 0 (cos(pi/2) is not 0 in doubles)
+      const double a = th == 0.0 ? 0.015 : 0.01, b = th == 0.0 ? 0.01 : 0.015;
+      const double m = 2650 * sq::area(a, b, n), delta = m * 9.81 / 6.2e3;
+      s.add_superquadric(0.0, b - delta, 0.0, a, b, n, 0);
+      s.add_wall(-1, 0, 1, 0, 1);
+      Simulation sim(std::move(s));
+      sim.advance(50000);
+      const Particles& p = sim.particles();
+      EXPECT_LT(std::hypot(p.vx[0], p.vy[0]), 1e-12) << "n " << n << " theta " << th;
+      EXPECT_LT(std::abs(p.omega[0]), 1e-10) << "n " << n << " theta " << th;
+      EXPECT_NEAR(p.y[0], b - delta, 1e-12) << "n " << n << " theta " << th;
+      EXPECT_NEAR(p.x[0], 0.0, 1e-12);
+    }
+}
+
+TEST(Superquadric, SmallPileStaysAtRest) {
+  // Three n = 4 stones side by side on the floor and two on top of them in the gaps (a pile of
+  // 5, friction 0.5, Table 1's rubble law): settled for 1 s from a small gap, the pile then moves
+  // by less than 1 um in the next 1 s and its speeds stay below 1e-5 m/s.
+  Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+  const double a = 0.015, b = 0.01, n = 4.0;
+  for (int k = 0; k < 3; ++k) s.add_superquadric(2.05 * a * k, b + 1e-4, 0.0, a, b, n, 0);
+  for (int k = 0; k < 2; ++k) s.add_superquadric(2.05 * a * k + 1.025 * a, 3 * b + 3e-4, 0.0, a, b, n, 0);
+  s.add_wall(-1, 0, 1, 0, 1);
+  Simulation sim(std::move(s));
+  sim.advance(50000);
+  const std::vector<double> x0 = sim.particles().x, y0 = sim.particles().y;
+  double v_max = 0;
+  for (int k = 0; k < 50; ++k) {
+    sim.advance(1000);
+    const Particles& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) v_max = std::max(v_max, std::hypot(p.vx[i], p.vy[i]));
+  }
+  const Particles& p = sim.particles();
+  double moved = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) moved = std::max(moved, std::hypot(p.x[i] - x0[i], p.y[i] - y0[i]));
+  std::printf("pile of 5: moved %.3g m in 1 s after settling, speed below %.3g m/s, %ld contacts\n", moved, v_max,
+              sim.contacts().contacts);
+  EXPECT_LT(moved, 1e-6);
+  EXPECT_LT(v_max, 1e-5);
+  EXPECT_GE(sim.contacts().contacts, 7);  // 3 on the floor, 4 between the layers (and the pushed-out stones)
+}
+
+/// Two stones colliding (no gravity, no friction): i from the left at v0, j at rest, j's centre
+/// offset by `offset` across the line of motion; i spins at omega0. Returns the kinetic energy
+/// before and after, and the largest rise of the energy (kinetic + 0.5 k_n delta^2 from the
+/// contact's overlap) between samples every 10 steps, as a fraction of the initial energy.
+struct Collision {
+  double before, after, worst_rise, restitution;  // restitution: -(v_1x - v_0x) after / before
+};
+Collision collide(double c_n, double offset, double omega0, double n) {
+  PairLaw law = table1_rubble_rubble();
+  law.c_n = c_n, law.tangential = TangentialModel::None;
+  Scene s = two_material_scene(law, 1e-5, 0, 0);
+  const double a = 0.015, b = 0.01;
+  s.add_superquadric(0.0, 0.0, 0.0, a, b, n, 0);
+  s.add_superquadric(2 * a + 1e-3, offset, 0.3 * offset / b, a, b, n, 0);
+  s.particles.vx[0] = 0.5, s.particles.omega[0] = omega0;
+  Simulation sim(std::move(s));
+  const double e0 = kinetic(sim, 0) + kinetic(sim, 1);
+  double e_prev = e0, rise = 0;
+  for (int k = 0; k < 20000; ++k) {
+    sim.advance(10);
+    // overlap of the pair from the contact's force: |F| = k_n delta when c_n = 0 is not
+    // assumed; the geometry is recomputed from the positions
+    const Particles& p = sim.particles();
+    double pe = 0;
+    {
+      double phi_i = std::nan(""), phi_j = std::nan("");
+      sq::ContactGeometry g{};
+      const sq::Shape A{a, b, n};
+      if (sq::contact_sq_sq<0, 0>(A, p.x[0], p.y[0], std::cos(p.theta[0]), std::sin(p.theta[0]), A, p.x[1], p.y[1],
+                                  std::cos(p.theta[1]), std::sin(p.theta[1]), phi_i, phi_j, g) &&
+          g.delta > 0)
+        pe = 0.5 * law.k_n * g.delta * g.delta;
+    }
+    const double e = kinetic(sim, 0) + kinetic(sim, 1) + pe;
+    rise = std::max(rise, (e - e_prev) / e0);
+    e_prev = e;
+  }
+  const Particles& p = sim.particles();
+  return {e0, kinetic(sim, 0) + kinetic(sim, 1), rise, (p.vx[1] - p.vx[0]) / 0.5};
+}
+
+TEST(Superquadric, DampedCollisionLosesEnergyMonotonically) {
+  // Table 1's c_n = 89 N s/m, n = 4, face on face: the energy (kinetic + 0.5 k_n delta^2) never
+  // rises between samples (bound 1e-9 of the initial energy), and the restitution is the linear
+  // spring-dashpot's, e = exp(-pi zeta / sqrt(1 - zeta^2)) (REFERENCES 6.1; m_eff = m/2),
+  // within 3e-3 (the dashpot's impulse in the step the contact starts, c v dt / (m_eff v) = 1.2e-3).
+  const Collision head = collide(89.0, 0.0, 0.0, 4.0);
+  const double m_eff = 0.5 * 2650 * sq::area(0.015, 0.01, 4.0), zeta = 89.0 / (2 * std::sqrt(m_eff * 6.2e3));
+  const double e = std::exp(-kPi * zeta / std::sqrt(1 - zeta * zeta));
+  std::printf("damped head-on: energy %.6g -> %.6g J, worst rise %.3g, e %.5f (analytic %.5f)\n", head.before,
+              head.after, head.worst_rise, head.restitution, e);
+  EXPECT_LT(head.worst_rise, 1e-9);
+  EXPECT_NEAR(head.restitution, e, 3e-3);
+  // Oblique and spinning (offset 6 mm, one stone turned 0.18 rad, 10 rad/s): the energy falls
+  // to 58 % overall, but while the contact point slides over the curved part of a face the
+  // virtual circles' radii change and delta_n is not a potential of the relative motion at the
+  // contact (eqs. 26-29 are not conservative): the energy rises by up to 2.6e-5 of the initial
+  // per 0.1 ms near the largest overlap, where the dashpot works little. Bound 5e-5 (README).
+  const Collision obl = collide(89.0, 0.006, 10.0, 4.0);
+  std::printf("damped oblique spinning: energy %.6g -> %.6g J, worst rise %.3g\n", obl.before, obl.after,
+              obl.worst_rise);
+  EXPECT_LT(obl.worst_rise, 5e-5);
+  EXPECT_LT(obl.after, 0.7 * obl.before);
+}
+
+TEST(Superquadric, UndampedFrictionlessCollisionKeepsEnergy) {
+  // c_n = 0, no tangential law: head-on (face on face) within 0.5 %; oblique and spinning
+  // (offset 6 mm, 10 rad/s) within 2 %.
+  for (double n : {4.0, 2.0, 3.3}) {
+    const Collision head = collide(0.0, 0.0, 0.0, n), oblique = collide(0.0, 0.006, 10.0, n);
+    const double e_head = head.after / head.before - 1, e_obl = oblique.after / oblique.before - 1;
+    std::printf("n %.2g: undamped head-on energy change %.3g %%, oblique spinning %.3g %%\n", n, 100 * e_head,
+                100 * e_obl);
+    EXPECT_LT(std::abs(e_head), 0.005) << "n " << n;
+    EXPECT_LT(std::abs(e_obl), 0.02) << "n " << n;
+  }
+}
+
+}  // namespace
+}  // namespace dem
