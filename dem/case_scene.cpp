@@ -11,6 +11,7 @@
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "scenes.hpp"
+#include "superquadric.hpp"
 
 namespace dem {
 
@@ -70,6 +71,7 @@ void read_pairs(const cosim::Case& c, Scene& s, const std::vector<std::string>& 
 }
 
 void read_single_discs(const cosim::Case& c, Scene& s);
+void read_single_superquadrics(const cosim::Case& c, Scene& s);
 
 /// The free and fixed discs (not body members) of the last /particles snapshot of a dem.h5, with
 /// their materials (by name) and, when the file has them, /restart velocities and flags.
@@ -110,9 +112,18 @@ void read_dem_h5(const std::string& file, Scene& s) {
     const double x = state[last + 3 * i], y = state[last + 3 * i + 1], d = 2 * shape[3 * i];
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(state[last + 3 * i + 2]))
       bad(fmt::format("disc {}: its last position is not finite ({}, {})", i, x, y));
-    if (!(d > 0) || !std::isfinite(d)) bad(fmt::format("disc {}: diameter {} (must be > 0)", i, d));
     const auto fl = restart ? static_cast<std::uint8_t>(flags[i]) : std::uint8_t{0};
-    const std::size_t k = s.add_disc(x, y, d, m, fl);
+    // a shape row (a, b, n) is a disc when it reads (r, r, 2), else a superquadric
+    const double a = shape[3 * i], b = shape[3 * i + 1], n = shape[3 * i + 2];
+    std::size_t k;
+    if (a == b && n == 2.0) {
+      if (!(d > 0) || !std::isfinite(d)) bad(fmt::format("disc {}: diameter {} (must be > 0)", i, d));
+      k = s.add_disc(x, y, d, m, fl);
+    } else {
+      if (const std::string why = superquadric_shape_error(a, b, n); !why.empty())
+        bad(fmt::format("particle {}: /particles/shape {}", i, why));
+      k = s.add_superquadric(x, y, 0.0, a, b, n, m, fl);
+    }
     s.particles.theta[k] = state[last + 3 * i + 2];
     if (restart && !(fl & kFixed)) {
       s.particles.vx[k] = vel[3 * i], s.particles.vy[k] = vel[3 * i + 1];
@@ -166,18 +177,20 @@ void read_discs(const cosim::Case& c, Scene& s) {
       return;
     }
     const int mat = material_of(c, s, "dem.particles.material");
-    std::vector<DiscRow> rows;
+    ParticleRows rows;
     try {
-      rows = read_disc_csv(file);
+      rows = read_particle_csv(file);
     } catch (const std::runtime_error& e) {
       c.fail("dem.particles.file", e.what());
     }
-    for (const DiscRow& r : rows) s.add_disc(r.x, r.y, r.d, mat);
+    for (const DiscRow& r : rows.discs) s.add_disc(r.x, r.y, r.d, mat);
+    for (const SuperquadricRow& r : rows.superquadrics) s.add_superquadric(r.x, r.y, r.theta, r.a, r.b, r.n, mat);
   }
   read_single_discs(c, s);
 }
 
 void read_single_discs(const cosim::Case& c, Scene& s) {
+  read_single_superquadrics(c, s);
   for (std::size_t k = 0; k < c.count("dem.disc"); ++k) {
     const cosim::Case d = c.item("dem.disc", k);
     const std::size_t i = s.add_disc(d.real("x"), d.real("y"), d.real("diameter"), material_of(d, s, "material"),
@@ -187,6 +200,25 @@ void read_single_discs(const cosim::Case& c, Scene& s) {
     if (!d.flag("fixed")) {
       s.particles.vx[i] = v[0], s.particles.vy[i] = v[1];
       if (!d.flag("lock_rotation")) s.particles.omega[i] = v[2];
+    }
+  }
+}
+
+void read_single_superquadrics(const cosim::Case& c, Scene& s) {
+  for (std::size_t k = 0; k < c.count("dem.superquadric"); ++k) {
+    const cosim::Case q = c.item("dem.superquadric", k);
+    const double a = q.real("a"), b = q.real("b");
+    if (std::max(a, b) > sq::kMaxAspect * std::min(a, b))
+      q.fail(a > b ? "a" : "b", fmt::format("the aspect ratio max(a, b) / min(a, b) = {:.3g} is above {}",
+                                            std::max(a, b) / std::min(a, b), sq::kMaxAspect));
+    const std::size_t i =
+        s.add_superquadric(q.real("x"), q.real("y"), q.real("theta"), a, b, q.real("n"), material_of(q, s, "material"),
+                           disc_flags(q.flag("fixed"), q.flag("lock_rotation")));
+    const auto& v = q.reals("velocity");
+    if (v.size() != 3) q.fail("velocity", "give [vx, vy, omega]");
+    if (!q.flag("fixed")) {
+      s.particles.vx[i] = v[0], s.particles.vy[i] = v[1];
+      if (!q.flag("lock_rotation")) s.particles.omega[i] = v[2];
     }
   }
 }
@@ -338,7 +370,8 @@ CaseScene scene_from_case(const cosim::Case& c) {
       out.caisson = id;
     }
   }
-  if (s.particles.size() == 0) c.fail("dem", "no discs: give dem.particles.file, [[dem.disc]] or [[dem.body]]");
+  if (s.particles.size() == 0)
+    c.fail("dem", "no discs: give dem.particles.file, [[dem.disc]], [[dem.superquadric]] or [[dem.body]]");
   return out;
 }
 

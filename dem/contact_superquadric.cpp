@@ -9,8 +9,8 @@
 // One force at one point, equal and opposite: momentum and angular momentum are conserved.
 //
 // Per pair: the bounding circles (the neighbour list's radius, max(a, b)) are the broad phase
-// and the first, cheapest separating test; the second is the support functions along the line
-// of the centres (h_i(u) + h_j(-u) < |x_j - x_i|: a separating axis), then the warm-started
+// and the first, cheapest separating test; the second is the bounding boxes along the line of the
+// centres (a separating axis: a|u_x| + b|u_y| summed over both < |x_j - x_i|, superquadric.hpp), then the warm-started
 // search. Exponents 2 and 4 take integer powers (templates on the exponent class); any other n
 // takes std::pow.
 #include <algorithm>
@@ -38,37 +38,34 @@ inline bool by_class(double n, F f) {
   return f(std::integral_constant<int, 0>{});
 }
 
-/// The support function h(u) = max over the shape of u . p, for a unit u in the shape's frame:
-/// ||(a u_x, b u_y)||_m, m = n / (n - 1) (the dual norm).
-template <int N>
-inline double support_distance(const Shape& s, double ux, double uy) {
-  double x, y;
-  sq::support<N>(s, ux, uy, x, y);
-  return ux * x + uy * y;
-}
+/// An upper bound of the support function h(u) = max over the shape of u . p for a unit u in
+/// the shape's frame: h = ||(a u_x, b u_y)||_m, m = n / (n - 1) >= 1, is at most the 1-norm
+/// a |u_x| + b |u_y| (the bounding box's support): no transcendental function, and a separating
+/// axis by it is one by the shape.
+inline double support_bound(const Shape& s, double ux, double uy) { return s.a * std::abs(ux) + s.b * std::abs(uy); }
 
 template <int Ni, int Nj>
 bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
-                    double cj, double s_j, double& phi_i, double& phi_j, ContactGeometry& g,
+                    double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
                     sq::SearchCounters& count) {
   // separating axis along the line of the centres
   const double dx = xj - xi, dy = yj - yi, d = std::sqrt(dx * dx + dy * dy);
   if (d > 0) {
     const double ux = dx / d, uy = dy / d;
-    const double hi = support_distance<Ni>(si, ci * ux + s_i * uy, -s_i * ux + ci * uy);
-    const double hj = support_distance<Nj>(sj, -(cj * ux + s_j * uy), s_j * ux - cj * uy);
+    const double hi = support_bound(si, ci * ux + s_i * uy, -s_i * ux + ci * uy);
+    const double hj = support_bound(sj, cj * ux + s_j * uy, -s_j * ux + cj * uy);
     if (hi + hj < d) return false;
   }
-  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, phi_i, phi_j, g, &count);
+  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count);
 }
 
 /// Dispatch on the pair's exponent classes (a switch, inlined: no indirect call per contact).
 bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj,
-                    double yj, double cj, double s_j, double& phi_i, double& phi_j, ContactGeometry& g,
+                    double yj, double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
                     sq::SearchCounters& n) {
 #define DEM_SQ_CASE(A, B, NA, NB) \
   case 3 * (A) + (B):             \
-    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, phi_i, phi_j, g, n);
+    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n);
   switch (k) {
     DEM_SQ_CASE(0, 0, 0, 0)
     DEM_SQ_CASE(0, 1, 0, 2)
@@ -79,7 +76,7 @@ bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, dou
     DEM_SQ_CASE(2, 0, 4, 0)
     DEM_SQ_CASE(2, 1, 4, 2)
     default:
-      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, phi_i, phi_j, g, n);
+      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n);
   }
 #undef DEM_SQ_CASE
 }
@@ -149,7 +146,7 @@ void sq_sq(Context& c) {
     const Shape si{S.a[a], S.b[a], S.n[a]}, sj{S.a[b], S.b[b], S.n[b]};
     ContactGeometry g;
     if (!sq_sq_dispatch(3 * class_index(si.n) + class_index(sj.n), si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j],
-                        cs[b], sn[b], L.phi_i[k], L.phi_j[k], g, count)) {
+                        cs[b], sn[b], L.start_i[k], L.start_j[k], g, count)) {
       L.e_s[k] = 0.0;
       continue;
     }
@@ -181,8 +178,8 @@ void sq_disc(Context& c) {
     ContactGeometry g;
     const bool closed = by_class(si.n, [&](auto N) {
       const double d = std::sqrt(d2), ux = dx / d, uy = dy / d;  // separating axis: h_i(u) + R < d
-      return !(d > 0 && support_distance<N>(si, cs[a] * ux + sn[a] * uy, -sn[a] * ux + cs[a] * uy) + R < d) &&
-             sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.phi_i[k], g, &count);
+      return !(d > 0 && support_bound(si, cs[a] * ux + sn[a] * uy, -sn[a] * ux + cs[a] * uy) + R < d) &&
+             sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.start_i[k], g, &count);
     });
     if (!closed) {
       L.e_s[k] = 0.0;
@@ -203,9 +200,8 @@ void sq_segment(Context& c) {
     const int i = L.i[k];
     const Segment& w = c.walls[static_cast<std::size_t>(L.w[k])];
     // the closest point q of the segment to the centre gives the wall's normal, as for a disc
-    const double ex = w.x1 - w.x0, ey = w.y1 - w.y0, len2 = ex * ex + ey * ey;
-    const double u = len2 > 0 ? std::clamp(((p.x[i] - w.x0) * ex + (p.y[i] - w.y0) * ey) / len2, 0.0, 1.0) : 0.0;
-    const double qx = w.x0 + u * ex, qy = w.y0 + u * ey, dx = qx - p.x[i], dy = qy - p.y[i];
+    double qx, qy;
+    const double u = w.closest(p.x[i], p.y[i], qx, qy), dx = qx - p.x[i], dy = qy - p.y[i];
     const double d2 = dx * dx + dy * dy, R = p.radius[i];
     if (d2 >= R * R || d2 == 0.0 || (u <= 0.0 && w.shared_start)) {
       L.e_s[k] = 0.0;

@@ -6,6 +6,7 @@
 // SI units throughout; masses, weights and inertias are per `thickness` metres out of plane,
 // springs (N/m) and dashpots (N s/m) are per contact, as Table 1 of Amamori et al. gives them.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -66,6 +67,13 @@ struct Segment {
   double x0, y0, x1, y1;
   int material;
   bool shared_start = false;
+  /// The point (qx, qy) of the segment closest to (px, py); returns its parameter u in [0, 1].
+  double closest(double px, double py, double& qx, double& qy) const {
+    const double ex = x1 - x0, ey = y1 - y0, len2 = ex * ex + ey * ey;
+    const double u = len2 > 0 ? std::clamp(((px - x0) * ex + (py - y0) * ey) / len2, 0.0, 1.0) : 0.0;
+    qx = x0 + u * ex, qy = y0 + u * ey;
+    return u;
+  }
 };
 
 /// A prescribed external force on a rigid body, added in the external-forces phase: a constant

@@ -24,7 +24,7 @@ double segment_distance2(const Segment& s, double px, double py) {
 inline void copy_state(const DiscPairs& old, std::size_t k, DiscPairs& now, std::size_t m) { now.e_s[m] = old.e_s[k]; }
 inline void copy_state(const WallPairs& old, std::size_t k, WallPairs& now, std::size_t m) { now.e_s[m] = old.e_s[k]; }
 inline void copy_state(const SqPairs& old, std::size_t k, SqPairs& now, std::size_t m) {
-  now.e_s[m] = old.e_s[k], now.phi_i[m] = old.phi_i[k], now.phi_j[m] = old.phi_j[k];
+  now.e_s[m] = old.e_s[k], now.start_i[m] = old.start_i[k], now.start_j[m] = old.start_j[k];
 }
 
 /// Copy the history of pairs present in both sorted lists (merge walk on the pair key).
@@ -39,13 +39,13 @@ void carry_history(const List& old, List& now, const std::vector<int>& old_b, co
 
 void clear(DiscPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(); }
 void clear(WallPairs& l) { l.i.clear(), l.w.clear(), l.e_s.clear(); }
-void clear(SqPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(), l.phi_i.clear(), l.phi_j.clear(); }
+void clear(SqPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(), l.start_i.clear(), l.start_j.clear(); }
 void reset_state(DiscPairs& l) { l.e_s.assign(l.size(), 0.0); }
 void reset_state(WallPairs& l) { l.e_s.assign(l.size(), 0.0); }
 void reset_state(SqPairs& l) {
   l.e_s.assign(l.size(), 0.0);
-  l.phi_i.assign(l.size(), std::numeric_limits<double>::quiet_NaN());
-  l.phi_j.assign(l.size(), std::numeric_limits<double>::quiet_NaN());
+  l.start_i.assign(l.size(), sq::WarmStart{});
+  l.start_j.assign(l.size(), sq::WarmStart{});
 }
 
 }  // namespace
@@ -87,8 +87,8 @@ void NeighborList::seed(const Particles& p, const std::vector<int>& i, const std
     else
       push(walls, walls.w, wi[k], w[k], we_s[k]);
   }
-  sq_sq.phi_i.assign(sq_sq.size(), std::numeric_limits<double>::quiet_NaN()), sq_sq.phi_j = sq_sq.phi_i;
-  sq_disc.phi_i.assign(sq_disc.size(), std::numeric_limits<double>::quiet_NaN()), sq_disc.phi_j = sq_disc.phi_i;
+  sq_sq.start_i.assign(sq_sq.size(), sq::WarmStart{}), sq_sq.start_j = sq_sq.start_i;
+  sq_disc.start_i.assign(sq_disc.size(), sq::WarmStart{}), sq_disc.start_j = sq_disc.start_i;
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model.hpp"
+#include "superquadric.hpp"
 
 namespace dem {
 
@@ -22,12 +23,12 @@ struct DiscPairs {
 
 /// Candidate pairs with a superquadric (superquadric-superquadric, superquadric-disc), i < j,
 /// with their tangential spring history and the warm starts of the contact-point search:
-/// the polar angle (rad, in the particle's frame) of i's and j's last contact points (NaN: none;
-/// of a superquadric-disc pair only the superquadric's, in phi_i).
+/// the direction of i's and j's last contact points in the particle's frame (superquadric.hpp;
+/// of a superquadric-disc pair only the superquadric's, in start_i).
 struct SqPairs {
   std::vector<int> i, j;
-  std::vector<double> e_s;           // N
-  std::vector<double> phi_i, phi_j;  // rad
+  std::vector<double> e_s;  // N
+  std::vector<sq::WarmStart> start_i, start_j;
   std::size_t size() const { return i.size(); }
 };
 

@@ -33,7 +33,8 @@ void check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
   const StabilityReport rep = stability_report(s);
   auto log = [&](const std::string& m) { cosim::log_line(kProgram, quiet, m); };
   log(fmt::format(
-      "{} discs ({} fixed, {} in {} bodies), {} wall segments, {} materials, thickness {} m", s.particles.size(),
+      "{} particles ({} superquadrics, {} fixed, {} in {} bodies), {} wall segments, {} materials, thickness {} m",
+      s.particles.size(), s.particles.shapes.size(),
       std::count_if(s.particles.flags.begin(), s.particles.flags.end(), [](std::uint8_t f) { return f & kFixed; }),
       std::count_if(s.particles.body.begin(), s.particles.body.end(), [](int b) { return b >= 0; }), s.bodies.size(),
       s.walls.size(), s.materials.size(), s.settings.thickness));
@@ -66,6 +67,11 @@ std::string particle_name(const Scene& s, int i) {
   const std::string what = p.body[k] >= 0    ? fmt::format("member of body '{}'", s.bodies.name[std::size_t(p.body[k])])
                            : k < s.restarted ? std::string("restarted")
                                              : std::string("disc");
+  if (p.shapes.is_sq(k)) {
+    const auto q = static_cast<std::size_t>(p.shapes.of_particle[k]);
+    return fmt::format("particle {} (superquadric a {:.4g} m, b {:.4g} m, n {:.3g} at x {:.6g}, y {:.6g})", i,
+                       p.shapes.a[q], p.shapes.b[q], p.shapes.n[q], p.x[k], p.y[k]);
+  }
   return fmt::format("particle {} ({}, d {:.4g} m at x {:.6g}, y {:.6g})", i, what, 2 * p.radius[k], p.x[k], p.y[k]);
 }
 
@@ -105,6 +111,11 @@ class Output {
     for (std::size_t i = 0; i < n_; ++i) {
       shape[3 * i] = shape[3 * i + 1] = p.radius[i], shape[3 * i + 2] = 2.0;
       body[i] = p.body[i], mat[i] = p.material[i];
+    }
+    const SuperquadricShapes& S = p.shapes;  // a, b, n of the superquadrics
+    for (std::size_t k = 0; k < S.size(); ++k) {
+      const auto i = static_cast<std::size_t>(S.particle[k]);
+      shape[3 * i] = S.a[k], shape[3 * i + 1] = S.b[k], shape[3 * i + 2] = S.n[k];
     }
     file_.write("/particles/shape", shape, {n_, 3}, "m");
     file_.write("/particles/body", body);
@@ -168,17 +179,21 @@ class Output {
     for (std::size_t k = 0; k < b.size(); ++k)
       bs.insert(bs.end(), {b.x[k], b.y[k], b.theta[k], b.vx[k], b.vy[k], b.omega[k]});
     file_.write("/restart/bodies", bs, {b.size(), 6});
-    auto springs = [&](const std::string& name, const auto& list, const std::vector<int>& other) {
-      std::vector<double> rows;
+    // the springs of every list (disc-disc, superquadric-superquadric and -disc; walls), as rows
+    auto springs = [&](std::vector<double>& rows, const auto& list, const std::vector<int>& other) {
       for (std::size_t k = 0; k < list.size(); ++k)
         if (list.e_s[k] != 0.0) rows.insert(rows.end(), {double(list.i[k]), double(other[k]), list.e_s[k]});
-      file_.write(name, rows, {rows.size() / 3, 3});
     };
-    springs("/restart/contacts", sim_.neighbors().discs, sim_.neighbors().discs.j);
+    const NeighborList& nl = sim_.neighbors();
+    std::vector<double> pairs, wall_pairs;
+    springs(pairs, nl.discs, nl.discs.j), springs(pairs, nl.sq_sq, nl.sq_sq.j),
+        springs(pairs, nl.sq_disc, nl.sq_disc.j);
+    springs(wall_pairs, nl.walls, nl.walls.w), springs(wall_pairs, nl.sq_walls, nl.sq_walls.w);
+    file_.write("/restart/contacts", pairs, {pairs.size() / 3, 3});
     std::vector<double> walls;
     for (const Segment& g : sim_.scene().walls) walls.insert(walls.end(), {g.x0, g.y0, g.x1, g.y1});
     file_.write("/restart/walls", walls, {sim_.scene().walls.size(), 4}, "m");
-    springs("/restart/wall_contacts", sim_.neighbors().walls, sim_.neighbors().walls.w);
+    file_.write("/restart/wall_contacts", wall_pairs, {wall_pairs.size() / 3, 3});
   }
 
   /// Write the restart state, flush, and write the XDMF sidecar (dem.h5 -> dem.xmf).
@@ -290,6 +305,15 @@ int run_case(const cosim::RunOptions& o) {
   cosim::log_line(
       kProgram, o.quiet,
       fmt::format("time in the step's phases: {}; state checks {:.3g} s ({} checks)", phases, check_seconds, checks));
+  const Simulation::SearchTotals& st = sim.search_totals();
+  cosim::log_line(kProgram, o.quiet,
+                  fmt::format("closed contacts x steps {}, contact forces {:.4g} us per closed contact",
+                              st.contact_steps, 1e6 * pt.seconds[2] / std::max(1L, st.contact_steps)));
+  if (st.searches > 0)
+    cosim::log_line(kProgram, o.quiet,
+                    fmt::format("superquadric contact-point searches {}: {:.3g} Newton iterations each, {} fell back "
+                                "to sampling",
+                                st.searches, double(st.iterations) / st.searches, st.fallbacks));
   cosim::log_line(kProgram, o.quiet && worst <= warn_at,
                   fmt::format("largest overlap {:.2f} % of the smaller diameter (t = {:.4g} s){}", 100 * worst,
                               worst_time, worst > warn_at ? ": above dem.overlap_warning" : ""));

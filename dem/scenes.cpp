@@ -1,9 +1,13 @@
 #include "scenes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "superquadric.hpp"
 
 namespace dem {
 
@@ -24,53 +28,79 @@ std::string trimmed(const std::string& s) {
 
 }  // namespace
 
-std::vector<DiscRow> read_disc_csv(const std::string& path) {
+std::string superquadric_shape_error(double a, double b, double n) {
+  char buf[160];
+  if (!(a > 0) || !(b > 0) || !std::isfinite(a) || !std::isfinite(b))
+    return std::snprintf(buf, sizeof buf, "a = %g, b = %g: half-axes must be > 0", a, b), buf;
+  if (!(n >= sq::kMinExponent && n <= sq::kMaxExponent))
+    return std::snprintf(buf, sizeof buf, "n = %g: the exponent must be in [%g, %g]", n, sq::kMinExponent,
+                         sq::kMaxExponent),
+           buf;
+  if (std::max(a, b) > sq::kMaxAspect * std::min(a, b))
+    return std::snprintf(buf, sizeof buf, "a = %g, b = %g: the aspect ratio %.3g is above %g", a, b,
+                         std::max(a, b) / std::min(a, b), sq::kMaxAspect),
+           buf;
+  return {};
+}
+
+ParticleRows read_particle_csv(const std::string& path) {
+  static const char* kDisc = "id,x,y,d";
+  static const char* kSq = "id,x,y,theta,a,b,n";
+  static const char* kNames[7] = {"id", "x", "y", "theta", "a", "b", "n"};
+  static const char* kDiscNames[4] = {"id", "x", "y", "d"};
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the particle file");
-  std::vector<DiscRow> rows;
+  ParticleRows rows;
   std::string line;
-  bool header = false, any_line = false;
+  int columns = 0;  // 4: discs, 7: superquadrics, 0: no header yet
+  bool any_line = false;
+  const std::string expected = std::string("the header ") + kDisc + " (discs) or " + kSq + " (superquadrics)";
   for (int no = 1; std::getline(in, line); ++no) {
     any_line = true;
     const std::string at = path + ":" + std::to_string(no) + ": ";
     if (line.find('\0') != std::string::npos)
-      throw std::runtime_error(at + "a NUL byte: not a text file (expected a CSV with the header id,x,y,d)");
+      throw std::runtime_error(at + "a NUL byte: not a text file (expected a CSV with " + expected + ")");
     if (trimmed(line).empty() || line[0] == '#') continue;
-    if (!header) {
-      if (trimmed(line) != "id,x,y,d")
-        throw std::runtime_error(at + "expected the header id,x,y,d, found '" + shown(line) + "'");
-      header = true;
+    if (columns == 0) {
+      columns = trimmed(line) == kDisc ? 4 : trimmed(line) == kSq ? 7 : 0;
+      if (columns == 0) throw std::runtime_error(at + "expected " + expected + ", found '" + shown(line) + "'");
       continue;
     }
+    const char* const* names = columns == 4 ? kDiscNames : kNames;
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(trimmed(cell));
     if (!line.empty() && line.back() == ',') cells.push_back("");
-    if (cells.size() != 4)
-      throw std::runtime_error(at + "expected 4 values id,x,y,d, found " + std::to_string(cells.size()) + " in '" +
-                               shown(line) + "'");
-    static const char* kNames[4] = {"id", "x", "y", "d"};
-    double v[4];
-    for (int k = 0; k < 4; ++k) {
+    if (cells.size() != std::size_t(columns))
+      throw std::runtime_error(at + "expected " + std::to_string(columns) + " values " + (columns == 4 ? kDisc : kSq) +
+                               ", found " + std::to_string(cells.size()) + " in '" + shown(line) + "'");
+    double v[7];
+    for (int k = 0; k < columns; ++k) {
       std::size_t used = 0;
       try {
         v[k] = std::stod(cells[k], &used);
       } catch (const std::out_of_range&) {
-        throw std::runtime_error(at + kNames[k] + " = " + shown(cells[k]) + " is beyond the range of a number");
+        throw std::runtime_error(at + names[k] + " = " + shown(cells[k]) + " is beyond the range of a number");
       } catch (const std::exception&) {
         used = 0;
       }
       if (cells[k].empty() || used != cells[k].size())
-        throw std::runtime_error(at + kNames[k] + " = '" + shown(cells[k]) + "' is not a number");
-      if (!std::isfinite(v[k])) throw std::runtime_error(at + kNames[k] + " = " + cells[k] + " is not a finite number");
+        throw std::runtime_error(at + names[k] + " = '" + shown(cells[k]) + "' is not a number");
+      if (!std::isfinite(v[k])) throw std::runtime_error(at + names[k] + " = " + cells[k] + " is not a finite number");
     }
     if (v[0] != std::floor(v[0])) throw std::runtime_error(at + "id = " + cells[0] + " is not a whole number");
-    if (!(v[3] > 0)) throw std::runtime_error(at + "d = " + cells[3] + ": a diameter must be > 0");
-    rows.push_back({static_cast<long>(v[0]), v[1], v[2], v[3]});
+    if (columns == 4) {
+      if (!(v[3] > 0)) throw std::runtime_error(at + "d = " + cells[3] + ": a diameter must be > 0");
+      rows.discs.push_back({static_cast<long>(v[0]), v[1], v[2], v[3]});
+      continue;
+    }
+    if (const std::string why = superquadric_shape_error(v[4], v[5], v[6]); !why.empty())
+      throw std::runtime_error(at + why);
+    rows.superquadrics.push_back({static_cast<long>(v[0]), v[1], v[2], v[3], v[4], v[5], v[6]});
   }
-  if (!header)
-    throw std::runtime_error(path +
-                             (any_line ? ": no header id,x,y,d" : ": an empty file (expected the header id,x,y,d)"));
+  if (columns == 0)
+    throw std::runtime_error(
+        path + (any_line ? ": no header (expected " + expected + ")" : ": an empty file (expected " + expected + ")"));
   return rows;
 }
 

@@ -13,8 +13,22 @@ struct DiscRow {
   long id;
   double x, y, d;
 };
-/// Read a disc CSV; throws std::runtime_error "file:line: ..." on a malformed line.
-std::vector<DiscRow> read_disc_csv(const std::string& path);
+/// One row of a superquadric file: `id,x,y,theta,a,b,n` (m, m, rad, m, m, -).
+struct SuperquadricRow {
+  long id;
+  double x, y, theta, a, b, n;
+};
+/// The particles of a CSV file: discs (header id,x,y,d) or superquadrics (id,x,y,theta,a,b,n).
+struct ParticleRows {
+  std::vector<DiscRow> discs;
+  std::vector<SuperquadricRow> superquadrics;
+};
+/// Read a particle CSV; throws std::runtime_error "file:line: ..." on a malformed line or a
+/// value out of range (d, a, b > 0; 2 <= n <= 20; aspect max(a, b)/min(a, b) <= 10).
+ParticleRows read_particle_csv(const std::string& path);
+/// Why a superquadric shape is refused ("" when it is accepted): a, b > 0 and finite, n in
+/// [sq::kMinExponent, sq::kMaxExponent], aspect at most sq::kMaxAspect.
+std::string superquadric_shape_error(double a, double b, double n);
 
 /// A rectangle rigid body (the caisson) of width B and height H with its lower-left corner at
 /// (x0, y0), made of member discs of diameter d along its outline: the bottom row overlapped

@@ -84,7 +84,8 @@ void declare_body_keys(Schema& s) {
 }  // namespace
 
 void declare_dem_keys(Schema& s) {
-  s.section("dem", "The discrete-element model: discs, walls and rigid bodies (Amamori et al., eqs. 1-20, 33-38).");
+  s.section("dem",
+            "The discrete-element model: discs, superquadrics, walls and rigid bodies (Amamori et al., eqs. 1-38).");
   s.real("dem.dt", 2e-5, "s", Range::positive(), "Time step of the central differences (eqs. 3-8).");
   s.real("dem.thickness", 1.0, "m", Range::positive(),
          "Out-of-plane thickness: masses, weights and fluid forces are per this; k and c are per contact. 1 m is "
@@ -131,12 +132,13 @@ void declare_dem_keys(Schema& s) {
 
   declare_pair_keys(s);
 
-  s.section("dem.particles", "Discs from a file.");
+  s.section("dem.particles", "Particles from a file.");
   s.text("dem.particles.file", std::nullopt,
-         "CSV with the header id,x,y,d (m; '#' comments), or a dem.h5 (its last /particles snapshot, free "
-         "and fixed discs with their materials and, from /restart, velocities, flags and tangential springs), "
-         "relative to the case file.");
-  s.text("dem.particles.material", "rubble", "Material of the discs of a CSV file.");
+         "CSV with the header id,x,y,d (discs, m) or id,x,y,theta,a,b,n (superquadrics: m, m, rad, m, m, -; 2 <= "
+         "n <= 20, aspect at most 10) ('#' comments), or a dem.h5 (its last /particles snapshot, free and fixed "
+         "discs and superquadrics (/particles/shape a, b, n) with their materials and, from /restart, velocities, "
+         "flags and tangential springs), relative to the case file.");
+  s.text("dem.particles.material", "rubble", "Material of the particles of a CSV file.");
 
   s.table_array("dem.disc", "A single disc.");
   s.real("dem.disc[].x", std::nullopt, "m", Range::any(), "Centre x.");
@@ -147,6 +149,23 @@ void declare_dem_keys(Schema& s) {
           "Initial velocity [vx, vy, omega].");
   s.boolean("dem.disc[].fixed", false, "A fixed ground element: never moves.");
   s.boolean("dem.disc[].lock_rotation", false, "Translates only.");
+
+  s.table_array("dem.superquadric",
+                "A single superquadric stone (|x|/a)^n + (|y|/b)^n = 1 in its frame (eqs. 21-32); mass and moment "
+                "of inertia from its exact area and polar moment.");
+  s.real("dem.superquadric[].x", std::nullopt, "m", Range::any(), "Centre x.");
+  s.real("dem.superquadric[].y", std::nullopt, "m", Range::any(), "Centre y.");
+  s.real("dem.superquadric[].theta", 0.0, "rad", Range::any(), "Angle of its x axis, counter-clockwise.");
+  s.real("dem.superquadric[].a", std::nullopt, "m", Range::positive(),
+         "Half-axis along its x axis (max(a, b) / min(a, b) at most 10).");
+  s.real("dem.superquadric[].b", std::nullopt, "m", Range::positive(), "Half-axis along its y axis.");
+  s.real("dem.superquadric[].n", 4.0, "-", Range::closed(2.0, 20.0),
+         "Exponent: 2 an ellipse, larger towards a rectangle; 2 and 4 take a fast path in integer powers.");
+  s.text("dem.superquadric[].material", "rubble", "Material.");
+  s.reals("dem.superquadric[].velocity", std::vector<double>{0, 0, 0}, "m/s, rad/s", Range::any(),
+          "Initial velocity [vx, vy, omega].");
+  s.boolean("dem.superquadric[].fixed", false, "A fixed ground element: never moves.");
+  s.boolean("dem.superquadric[].lock_rotation", false, "Translates only.");
 
   s.table_array("dem.wall", "A fixed wall: a polyline of segments (the seabed, tank walls, a slope).");
   s.reals("dem.wall[].points", std::nullopt, "m", Range::any(), "Vertices [x0, y0, x1, y1, ...], at least two.");

@@ -42,6 +42,11 @@ class Simulation {
   /// Contacts and overlap of the last step.
   const ContactStats& contacts() const { return stats_; }
   const PhaseTimes& phase_times() const { return times_; }
+  /// Superquadric contact-point searches since the start: searches, Newton iterations, fallbacks.
+  struct SearchTotals {
+    long searches = 0, iterations = 0, fallbacks = 0, contact_steps = 0;  // contact_steps: closed contacts x steps
+  };
+  const SearchTotals& search_totals() const { return search_totals_; }
   /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
   /// from the half-step velocities.
   double kinetic_energy() const;
@@ -62,6 +67,7 @@ class Simulation {
   ContactStats stats_;
   ThreadForces thread_forces_;
   PhaseTimes times_;
+  SearchTotals search_totals_;
   double skin_ = 0;
   double t_ = 0;
   long steps_ = 0;

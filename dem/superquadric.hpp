@@ -43,6 +43,8 @@ inline constexpr double kMaxAspect = 10.0;
 
 struct Shape {
   double a, b, n;  // half-axes (m), exponent (-)
+  double ia, ib;   // 1/a, 1/b (1/m): the hot loops multiply
+  Shape(double a_, double b_, double n_) : a(a_), b(b_), n(n_), ia(1.0 / a_), ib(1.0 / b_) {}
 };
 
 /// Area (m^2) of the shape (REFERENCES 6.4).
@@ -112,22 +114,22 @@ inline double root_n1(double v, double n) {  // v^(1/(n - 1))
 /// The potential F (22) at (x, y) in the particle's frame.
 template <int N>
 inline double potential(const Shape& s, double x, double y) {
-  return pow_n<N>(std::abs(x) / s.a, s.n) + pow_n<N>(std::abs(y) / s.b, s.n) - 1.0;
+  return pow_n<N>(std::abs(x) * s.ia, s.n) + pow_n<N>(std::abs(y) * s.ib, s.n) - 1.0;
 }
 
 /// The surface point in the unit direction (c, sn) from the centre: r(phi) (c, sn).
 template <int N>
 inline void surface(const Shape& s, double c, double sn, double& x, double& y) {
-  const double r = 1.0 / root_n<N>(pow_n<N>(std::abs(c) / s.a, s.n) + pow_n<N>(std::abs(sn) / s.b, s.n), s.n);
+  const double r = 1.0 / root_n<N>(pow_n<N>(std::abs(c) * s.ia, s.n) + pow_n<N>(std::abs(sn) * s.ib, s.n), s.n);
   x = r * c, y = r * sn;
 }
 
 /// Outward unit normal (27) at the surface point (x, y), and the curvature radius (26), capped.
 template <int N>
 inline double normal_and_radius(const Shape& s, double x, double y, double& nx, double& ny) {
-  const double n = s.n, X = std::abs(x) / s.a, Y = std::abs(y) / s.b;
-  const double gx = std::copysign(n / s.a * pow_n1<N>(X, n), x), gy = std::copysign(n / s.b * pow_n1<N>(Y, n), y);
-  const double hxx = n * (n - 1.0) / (s.a * s.a) * pow_n2<N>(X, n), hyy = n * (n - 1.0) / (s.b * s.b) * pow_n2<N>(Y, n);
+  const double n = s.n, X = std::abs(x) * s.ia, Y = std::abs(y) * s.ib;
+  const double gx = std::copysign(n * s.ia * pow_n1<N>(X, n), x), gy = std::copysign(n * s.ib * pow_n1<N>(Y, n), y);
+  const double hxx = n * (n - 1.0) * s.ia * s.ia * pow_n2<N>(X, n), hyy = n * (n - 1.0) * s.ib * s.ib * pow_n2<N>(Y, n);
   const double g2 = gx * gx + gy * gy, g = std::sqrt(g2);
   nx = gx / g, ny = gy / g;
   const double k = gy * gy * hxx + gx * gx * hyy, g3 = g2 * g;  // curvature = k / g^3
@@ -145,6 +147,12 @@ inline void support(const Shape& s, double ux, double uy, double& x, double& y) 
   const double T = root_n<N>(wx * kx + wy * ky, s.n);
   x = std::copysign(s.a * kx / T, ux), y = std::copysign(s.b * ky / T, uy);
 }
+
+/// The warm start of a contact-point search: the unit direction (cos phi, sin phi) of the last
+/// contact point's polar angle in the particle's frame; c = NaN: none.
+struct WarmStart {
+  double c = std::numeric_limits<double>::quiet_NaN(), s = 0.0;
+};
 
 /// A rigid map of i's frame into j's: q = R(c, s) p + (tx, ty).
 struct Frame {
@@ -186,51 +194,85 @@ double golden(G g, double lo, double hi) {
 }
 }  // namespace detail
 
-/// The polar angle phi of i's surface point deepest in j's potential, and that potential.
-/// `phi` holds the warm start (the last step's contact point; NaN: none, then 32 samples over
-/// the whole surface pick the start). Newton's method on dg/dphi = 0 with central differences
-/// (h = 1e-4 rad, evaluated by rotating the direction, so one sincos per iteration), steps at
-/// most 0.25 rad, converged when the step is below 1e-9 rad or the predicted decrease of g below
-/// 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the
-/// overlap is not). Not converged in 12 iterations, or a concave g on the way: the fallback
-/// samples 64 points and refines the best bracket by golden section.
+namespace detail {
+/// Turn the unit vector (c, s) by t: a short Taylor series below 0.02 rad (error < 1e-13), then
+/// one Newton step back onto the unit circle; no sincos on the search's usual small steps.
+inline void turn(double& c, double& s, double t) {
+  double ct, st;
+  if (std::abs(t) < 2e-2) {
+    const double t2 = t * t;
+    ct = 1.0 - t2 * (0.5 - t2 * (1.0 / 24.0)), st = t * (1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0)));
+  } else {
+    ct = std::cos(t), st = std::sin(t);
+  }
+  const double c2 = c * ct - s * st, s2 = s * ct + c * st, k = 1.5 - 0.5 * (c2 * c2 + s2 * s2);
+  c = c2 * k, s = s2 * k;
+}
+/// cos and sin of 2 pi k / 64, k = 0..63: the sampled starts.
+struct Circle64 {
+  double c[64], s[64];
+  Circle64() {
+    for (int k = 0; k < 64; ++k)
+      c[k] = std::cos(2.0 * std::numbers::pi * k / 64), s[k] = std::sin(2.0 * std::numbers::pi * k / 64);
+  }
+};
+inline const Circle64& circle64() {
+  static const Circle64 table;
+  return table;
+}
+}  // namespace detail
+
+/// The point of i's surface deepest in j's potential, as the direction w = (cos phi, sin phi) of
+/// its polar angle, and that potential. `w` holds the warm start (the last step's contact point;
+/// none: 32 samples over the whole surface pick the start). Newton's method on dg/dphi = 0 with
+/// central differences (h = 1e-4 rad, evaluated by rotating the direction: no sincos), steps at
+/// most 0.25 rad. Converged when the step is below 1e-4 rad (taken, without evaluating again:
+/// the error after it is of order 1e-8 rad times g'''/g'', 1e-10 m on a 1 cm stone) or the predicted decrease of g is
+/// below 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the overlap is not). Not
+/// converged in 12 iterations, or a concave g on the way: the fallback samples 64 points and refines the best bracket
+/// by golden section.
 template <int Ni, int Nj>
-double deepest(const Shape& si, const Shape& sj, const Frame& f, double& phi, SearchCounters* count = nullptr) {
+double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, SearchCounters* count = nullptr) {
   auto g_at = [&](double t) { return depth_at<Ni, Nj>(si, sj, f, std::cos(t), std::sin(t)); };
-  auto sample = [&](int m, double& best) {
+  const detail::Circle64& circle = detail::circle64();
+  auto sample = [&](int stride) {  // the best of 64 / stride samples: its index
     double g_best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < m; ++k) {
-      const double t = 2.0 * std::numbers::pi * k / m, g = g_at(t);
-      if (g < g_best) g_best = g, best = t;
-    }
+    int best = 0;
+    for (int k = 0; k < 64; k += stride)
+      if (const double g = depth_at<Ni, Nj>(si, sj, f, circle.c[k], circle.s[k]); g < g_best) g_best = g, best = k;
+    return best;
   };
   if (count) ++count->calls;
-  if (!std::isfinite(phi)) {
+  double c = w.c, sn = w.s;
+  if (!std::isfinite(c)) {
     if (count) ++count->cold;
-    sample(32, phi);
+    const int k = sample(2);
+    c = circle.c[k], sn = circle.s[k];
   }
   constexpr double h = 1e-4;
   const double ch = std::cos(h), sh = std::sin(h);
   for (int it = 0; it < 12; ++it) {
     if (count) ++count->iterations;
-    const double c = std::cos(phi), s = std::sin(phi);
-    const double g0 = depth_at<Ni, Nj>(si, sj, f, c, s);
-    const double gp = depth_at<Ni, Nj>(si, sj, f, c * ch - s * sh, s * ch + c * sh);
-    const double gm = depth_at<Ni, Nj>(si, sj, f, c * ch + s * sh, s * ch - c * sh);
-    const double d1 = (gp - gm) / (2.0 * h), d2 = (gp - 2.0 * g0 + gm) / (h * h);
+    const double g0 = depth_at<Ni, Nj>(si, sj, f, c, sn);
+    const double gp = depth_at<Ni, Nj>(si, sj, f, c * ch - sn * sh, sn * ch + c * sh);
+    const double gm = depth_at<Ni, Nj>(si, sj, f, c * ch + sn * sh, sn * ch - c * sh);
+    const double d1 = (gp - gm) * (0.5 / h), d2 = (gp - 2.0 * g0 + gm) * (1.0 / (h * h));
     if (!(d2 > 0.0)) break;
     const double step = std::clamp(-d1 / d2, -0.25, 0.25);
-    phi += step;
-    if (std::abs(step) < 1e-9 || 0.5 * std::abs(d1 * step) < 1e-14) {
-      phi = std::remainder(phi, 2.0 * std::numbers::pi);
-      return std::abs(step) < 1e-9 ? g0 : g_at(phi);
+    if (0.5 * std::abs(d1 * step) < 1e-14) {  // flat: stay
+      w = {c, sn};
+      return g0;
+    }
+    detail::turn(c, sn, step);
+    if (std::abs(step) < 1e-4) {
+      w = {c, sn};
+      return g0 + 0.5 * d1 * step;  // the quadratic's minimum
     }
   }
   if (count) ++count->fallbacks;
-  double best = 0.0;
-  sample(64, best);
-  const double w = 2.0 * std::numbers::pi / 64;
-  phi = std::remainder(detail::golden(g_at, best - w, best + w), 2.0 * std::numbers::pi);
+  const double dt = 2.0 * std::numbers::pi / 64, best = dt * sample(1);
+  const double phi = detail::golden(g_at, best - dt, best + dt);
+  w = {std::cos(phi), std::sin(phi)};
   return g_at(phi);
 }
 
@@ -243,22 +285,22 @@ struct ContactGeometry {
   double rho_i, rho_j;        // m: curvature radii (capped)
 };
 
-/// Contact of the superquadrics i and j at (x, y, cos theta, sin theta); phi_i, phi_j hold and
+/// Contact of the superquadrics i and j at (x, y, cos theta, sin theta); w_i, w_j hold and
 /// return the warm starts. Returns false (geometry untouched) when i has no point inside j.
 template <int Ni, int Nj>
 bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
-                   double cj, double s_j, double& phi_i, double& phi_j, ContactGeometry& g,
+                   double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
                    SearchCounters* count = nullptr) {
   const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
-  if (deepest<Ni, Nj>(si, sj, fij, phi_i, count) >= 0.0) return false;
+  if (deepest<Ni, Nj>(si, sj, fij, w_i, count) >= 0.0) return false;
   const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
-  deepest<Nj, Ni>(sj, si, fji, phi_j, count);
+  deepest<Nj, Ni>(sj, si, fji, w_j, count);
   double px, py, nx, ny;
-  surface<Ni>(si, std::cos(phi_i), std::sin(phi_i), px, py);
+  surface<Ni>(si, w_i.c, w_i.s, px, py);
   g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);
   g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;
   const double cix = g.pix - g.rho_i * (ci * nx - s_i * ny), ciy = g.piy - g.rho_i * (s_i * nx + ci * ny);
-  surface<Nj>(sj, std::cos(phi_j), std::sin(phi_j), px, py);
+  surface<Nj>(sj, w_j.c, w_j.s, px, py);
   g.rho_j = normal_and_radius<Nj>(sj, px, py, nx, ny);
   g.pjx = xj + cj * px - s_j * py, g.pjy = yj + s_j * px + cj * py;
   const double cjx = g.pjx - g.rho_j * (cj * nx - s_j * ny), cjy = g.pjy - g.rho_j * (s_j * nx + cj * ny);
@@ -273,12 +315,12 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
 /// centre (deepest in its potential), its circle of curvature against the disc itself.
 template <int Ni>
 bool contact_sq_disc(const Shape& si, double xi, double yi, double ci, double s_i, double xj, double yj, double R,
-                     double& phi_i, ContactGeometry& g, SearchCounters* count = nullptr) {
+                     WarmStart& w_i, ContactGeometry& g, SearchCounters* count = nullptr) {
   const Shape disc{R, R, 2.0};
   const Frame f = relative_frame(xi, yi, ci, s_i, xj, yj, 1.0, 0.0);
-  if (deepest<Ni, 2>(si, disc, f, phi_i, count) >= 0.0) return false;
+  if (deepest<Ni, 2>(si, disc, f, w_i, count) >= 0.0) return false;
   double px, py, nx, ny;
-  surface<Ni>(si, std::cos(phi_i), std::sin(phi_i), px, py);
+  surface<Ni>(si, w_i.c, w_i.s, px, py);
   g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);
   g.rho_j = R;
   g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;

@@ -109,9 +109,9 @@ TEST(Superquadric, ContactPointAndOverlapMatchDenseSampling) {
   int tested = 0, circles_apart = 0;
   double worst_delta = 0, worst_point = 0;
   for (int trial = 0; trial < 50; ++trial) {
-    const sq::Shape si{0.01 + 0.01 * U(rng), 0, ns[trial % 6]}, sj{0.01 + 0.01 * U(rng), 0, ns[(trial / 6) % 6]};
-    sq::Shape A = si, B = sj;
-    A.b = A.a * (0.5 + 0.5 * U(rng)), B.b = B.a * (0.5 + 0.5 * U(rng));
+    const double a_i = 0.01 + 0.01 * U(rng), a_j = 0.01 + 0.01 * U(rng);
+    const double b_i = a_i * (0.5 + 0.5 * U(rng)), b_j = a_j * (0.5 + 0.5 * U(rng));
+    const sq::Shape A{a_i, b_i, ns[trial % 6]}, B{a_j, b_j, ns[(trial / 6) % 6]};
     const double ti = 2 * kPi * U(rng), tj = 2 * kPi * U(rng), dir = 2 * kPi * U(rng);
     const double ux = std::cos(dir), uy = std::sin(dir);
     auto h = [](const sq::Shape& s, double th, double vx, double vy) {
@@ -130,7 +130,7 @@ TEST(Superquadric, ContactPointAndOverlapMatchDenseSampling) {
       ++circles_apart;
       continue;
     }
-    double phi_i = std::nan(""), phi_j = std::nan("");
+    sq::WarmStart phi_i, phi_j;
     sq::ContactGeometry g{};
     const bool closed = sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj),
                                                 std::sin(tj), phi_i, phi_j, g);
@@ -145,13 +145,13 @@ TEST(Superquadric, ContactPointAndOverlapMatchDenseSampling) {
     EXPECT_LT(e_point, 0.01) << "trial " << trial << " n " << A.n << ", " << B.n;
     // the fast paths give the same answer as std::pow
     if (A.n == 4.0 && B.n == 4.0) {
-      double qi = std::nan(""), qj = std::nan("");
+      sq::WarmStart qi, qj;
       sq::ContactGeometry f{};
       sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), qi, qj, f);
       EXPECT_NEAR(f.delta, g.delta, 1e-9 * ref.delta);
     }
     // warm start from the converged angles after a small move: the same answer as a cold start
-    double wi = phi_i, wj = phi_j, ci = std::nan(""), cj = std::nan("");
+    sq::WarmStart wi = phi_i, wj = phi_j, ci, cj;
     sq::ContactGeometry gw{}, gc{};
     const double dx = 1e-3 * d * uy, dy = -1e-3 * d * ux;
     sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti + 0.01), std::sin(ti + 0.01), B, xj + dx, yj + dy, std::cos(tj),
@@ -248,7 +248,7 @@ Collision collide(double c_n, double offset, double omega0, double n) {
     const Particles& p = sim.particles();
     double pe = 0;
     {
-      double phi_i = std::nan(""), phi_j = std::nan("");
+      sq::WarmStart phi_i, phi_j;
       sq::ContactGeometry g{};
       const sq::Shape A{a, b, n};
       if (sq::contact_sq_sq<0, 0>(A, p.x[0], p.y[0], std::cos(p.theta[0]), std::sin(p.theta[0]), A, p.x[1], p.y[1],

@@ -64,9 +64,9 @@ std::string bytes(const char (&s)[N]) {
 // ---- HDF5 files for dem.particles.file, written with the product's own writer ---------------
 
 /// A dem.h5 of one disc at (x, y), d 0.03 m, material index `mat`, the materials "rubble,wall".
-void dem_h5(const fs::path& p, double x, double y, double mat = 0) {
+void dem_h5(const fs::path& p, double x, double y, double mat = 0, std::vector<double> shape = {0.015, 0.015, 2.0}) {
   cosim::h5::File f(p.string(), "# test");
-  const std::vector<double> shape{0.015, 0.015, 2.0}, state{x, y, 0.0};
+  const std::vector<double> state{x, y, 0.0};
   const std::vector<std::int64_t> body{-1}, material{static_cast<std::int64_t>(mat)};
   f.write("/particles/shape", shape, {1, 3});
   f.write("/particles/body", body);
@@ -524,7 +524,8 @@ std::vector<BadInput> classes() {
        .exe = "dem",
        .text = particles_case("discs.csv"),
        .code = kBad,
-       .fragments = {"{dir}/discs.csv:1: expected the header id,x,y,d, found 'id,x,y'"},
+       .fragments = {"{dir}/discs.csv:1: expected the header id,x,y,d (discs) or id,x,y,theta,a,b,n (superquadrics), "
+                     "found 'id,x,y'"},
        .files = {{"discs.csv", "id,x,y\n0,0.0,0.1\n"}}},
       {.name = "csv_short_row",
        .exe = "dem",
@@ -561,7 +562,8 @@ std::vector<BadInput> classes() {
        .text = particles_case("discs.csv"),
        .code = kBad,
        .fragments =
-           {"dem.particles.file = \"discs.csv\": {dir}/discs.csv: an empty file (expected the header id,x,y,d)"},
+           {"dem.particles.file = \"discs.csv\": {dir}/discs.csv: an empty file (expected the header id,x,y,d (discs) "
+            "or id,x,y,theta,a,b,n (superquadrics))"},
        .files = {{"discs.csv", ""}}},
       {.name = "csv_binary",
        .exe = "dem",
@@ -569,6 +571,60 @@ std::vector<BadInput> classes() {
        .code = kBad,
        .fragments = {"{dir}/discs.csv:1: a NUL byte: not a text file"},
        .files = {{"discs.csv", bytes("\x7f\x01\0\0 binary\n")}}},
+      // -- superquadric CSV files: id,x,y,theta,a,b,n
+      {.name = "sq_csv_low_exponent",
+       .exe = "dem",
+       .text = particles_case("stones.csv"),
+       .code = kBad,
+       .fragments = {"case.toml:8: dem.particles.file = \"stones.csv\": {dir}/stones.csv:3: n = 1.5: the exponent "
+                     "must be in [2, 20]"},
+       .files = {{"stones.csv", "id,x,y,theta,a,b,n\n0,0.0,0.1,0.0,0.02,0.01,4\n1,0.1,0.1,0.0,0.02,0.01,1.5\n"}}},
+      {.name = "sq_csv_huge_exponent",
+       .exe = "dem",
+       .text = particles_case("stones.csv"),
+       .code = kBad,
+       .fragments = {"{dir}/stones.csv:2: n = 400: the exponent must be in [2, 20]"},
+       .files = {{"stones.csv", "id,x,y,theta,a,b,n\n0,0.0,0.1,0.0,0.02,0.01,400\n"}}},
+      {.name = "sq_csv_negative_axis",
+       .exe = "dem",
+       .text = particles_case("stones.csv"),
+       .code = kBad,
+       .fragments = {"{dir}/stones.csv:2: a = 0.02, b = -0.01: half-axes must be > 0"},
+       .files = {{"stones.csv", "id,x,y,theta,a,b,n\n0,0.0,0.1,0.0,0.02,-0.01,4\n"}}},
+      {.name = "sq_csv_aspect",
+       .exe = "dem",
+       .text = particles_case("stones.csv"),
+       .code = kBad,
+       .fragments = {"{dir}/stones.csv:2: a = 0.2, b = 0.01: the aspect ratio 20 is above 10"},
+       .files = {{"stones.csv", "id,x,y,theta,a,b,n\n0,0.0,0.1,0.0,0.2,0.01,4\n"}}},
+      {.name = "sq_csv_short_row",
+       .exe = "dem",
+       .text = particles_case("stones.csv"),
+       .code = kBad,
+       .fragments = {"{dir}/stones.csv:2: expected 7 values id,x,y,theta,a,b,n, found 6"},
+       .files = {{"stones.csv", "id,x,y,theta,a,b,n\n0,0.0,0.1,0.0,0.02,0.01\n"}}},
+      {.name = "sq_case_exponent",
+       .exe = "dem",
+       .text = "[run]\nend_time = 0.001\n[dem]\n[[dem.superquadric]]\nx = 0.0\ny = 0.1\na = 0.02\nb = 0.01\nn = "
+               "1.0\n",
+       .code = kBad,
+       .fragments = {"case.toml:9: dem.superquadric[0].n = 1"}},
+      {.name = "sq_case_aspect",
+       .exe = "dem",
+       .text = "[run]\nend_time = 0.001\n[dem]\n[[dem.superquadric]]\nx = 0.0\ny = 0.1\na = 0.02\nb = 0.001\n",
+       .code = kBad,
+       .fragments = {"case.toml:7: dem.superquadric[0].a = 0.02: the aspect ratio max(a, b) / min(a, b) = 20 is above "
+                     "10"}},
+      {.name = "sq_h5_bad_shape",
+       .exe = "dem",
+       .text = particles_case("start.h5"),
+       .code = kBad,
+       .fragments = {"dem.particles.file = \"start.h5\": {dir}/start.h5: particle 0: /particles/shape n = 1: the "
+                     "exponent must be in [2, 20]"},
+       .prepare =
+           [](const fs::path& dir) {
+             dem_h5(dir / "start.h5", 0.0, 0.1, 0, {0.02, 0.01, 1.0});
+           }},
       {.name = "csv_missing_file",
        .exe = "dem",
        .text = particles_case("nothere.csv"),
