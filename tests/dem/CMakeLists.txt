@@ -10,6 +10,11 @@ set(DEM_LAYOUT_CHECK "${CMAKE_SOURCE_DIR}/../shared/tools/check_layout.py" CACHE
 cosim_add_test(NAME test_dem_cases SOURCES test_cases.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_cases PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_cases dem)
+# The poured heap of superquadric stones against discs (about 6 s): verification only.
+add_test(NAME verify_dem_superquadric_heap COMMAND test_dem_cases --gtest_filter=DemCases.SuperquadricHeap*
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(verify_dem_superquadric_heap PROPERTIES LABELS verification TIMEOUT 300
+                     ENVIRONMENT COSIM_VERIFICATION=1)
 
 # Benchmark (label bench, not part of the default run): particle-steps per CPU second of the
 # packing case at 1,000 / 10,000 / 50,000 discs.

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -173,6 +174,57 @@ TEST(DemCases, RestartOfAPileKeepsItsTangentialSprings) {
   for (std::size_t k = 0; k < n; ++k) worst = std::max(worst, std::abs(a[a.size() - n + k] - b[b.size() - n + k]));
   std::printf("restart of the pile: largest difference from the straight run %.1e\n", worst);
   EXPECT_LT(worst, 1e-15);  // measured: identical to the bit
+}
+
+TEST(DemCases, SuperquadricShapesAreWrittenAndReadBack) {
+  // The heap's stones (a CSV id,x,y,theta,a,b,n) run 0.1 s; dem.h5 holds /particles/shape = a, b, n
+  // as the CSV gives them; a run started from that dem.h5 has the same shapes and starts where
+  // the first ended (positions and angles to the bit, as written).
+  const std::string sets = "--set run.end_time=0.1";
+  ASSERT_EQ(sh(dem_run("superquadric_heap.toml", "sq_first.h5", sets)).code, 0);
+  check_layout("sq_first.h5");
+  std::vector<std::uint64_t> dims;
+  const std::vector<double> shape = cosim::h5::read(kOut + "/sq_first.h5", "/particles/shape", &dims);
+  ASSERT_EQ(dims[0], 360u);
+  std::ifstream csv(kSrc + "/cases/verification/superquadric_heap_stones.csv");
+  std::string line;
+  std::size_t row = 0;
+  while (std::getline(csv, line))
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) {
+      double v[7];
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream(line) >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> v[6];
+      EXPECT_EQ(shape[3 * row], v[4]);
+      EXPECT_EQ(shape[3 * row + 1], v[5]);
+      EXPECT_EQ(shape[3 * row + 2], v[6]);
+      ++row;
+    }
+  EXPECT_EQ(row, 360u);
+  const Result r = sh(dem_run("superquadric_heap.toml", "sq_second.h5",
+                              "--set run.end_time=0.01 --set dem.particles.file=" + kOut + "/sq_first.h5"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(cosim::h5::read(kOut + "/sq_second.h5", "/particles/shape", nullptr), shape);
+  const std::vector<double> end = cosim::h5::read(kOut + "/sq_first.h5", "/particles/state", &dims);
+  const std::vector<double> start = cosim::h5::read(kOut + "/sq_second.h5", "/particles/state", nullptr);
+  const std::size_t last = (dims[0] - 1) * 360 * 3;
+  for (std::size_t k = 0; k < 360 * 3; ++k) ASSERT_EQ(start[k], end[last + k]) << k;
+}
+
+TEST(DemCases, SuperquadricHeapStandsSteeperThanDiscs) {
+  // Verification (COSIM_VERIFICATION=1, ctest label verification; about 6 s): 360 angular stones
+  // (n = 4, b/a 0.7) and 360 discs of the same areas dropped from the same lattice; the stones'
+  // heap stands steeper than the discs' by more than 3 degrees (tools/dem_heap.py). Measured:
+  // stones 10.0 deg, discs 3.8 deg.
+  if (!std::getenv("COSIM_VERIFICATION")) GTEST_SKIP() << "verification: set COSIM_VERIFICATION=1";
+  ASSERT_EQ(sh(dem_run("superquadric_heap.toml", "heap_stones.h5")).code, 0);
+  ASSERT_EQ(
+      sh(dem_run("superquadric_heap.toml", "heap_discs.h5", "--set dem.particles.file=superquadric_heap_discs.csv"))
+          .code,
+      0);
+  const Result r = sh("/usr/bin/python3 " + kSrc + "/tools/dem_heap.py " + kOut + "/heap_stones.h5 " + kOut +
+                      "/heap_discs.h5 --check");
+  std::printf("%s", r.output.c_str());
+  EXPECT_EQ(r.code, 0) << r.output;
 }
 
 TEST(DemCases, TimeStepAboveTheLimitIsRefusedOrLimited) {
