@@ -117,11 +117,18 @@ inline double potential(const Shape& s, double x, double y) {
   return pow_n<N>(std::abs(x) * s.ia, s.n) + pow_n<N>(std::abs(y) * s.ib, s.n) - 1.0;
 }
 
-/// The surface point in the unit direction (c, sn) from the centre: r(phi) (c, sn).
+/// The surface point of the parameter (c, sn) = (cos phi, sin phi): in the direction (c, sn)
+/// from the centre, r(phi) (c, sn); for the ellipse class (N = 2) the eccentric angle instead,
+/// (a c, b sn), the same curve with no root and no division (both smooth; the searches and the
+/// contact geometry use one and the same parameter of a shape).
 template <int N>
 inline void surface(const Shape& s, double c, double sn, double& x, double& y) {
-  const double r = 1.0 / root_n<N>(pow_n<N>(std::abs(c) * s.ia, s.n) + pow_n<N>(std::abs(sn) * s.ib, s.n), s.n);
-  x = r * c, y = r * sn;
+  if constexpr (N == 2) {
+    x = s.a * c, y = s.b * sn;
+  } else {
+    const double r = 1.0 / root_n<N>(pow_n<N>(std::abs(c) * s.ia, s.n) + pow_n<N>(std::abs(sn) * s.ib, s.n), s.n);
+    x = r * c, y = r * sn;
+  }
 }
 
 /// Outward unit normal (27) at the surface point (x, y), and the curvature radius (26), capped.

@@ -30,3 +30,6 @@ add_dependencies(test_dem_guards dem)
 
 # Superquadric stones: mass properties, contact geometry against dense sampling, dynamics.
 cosim_add_test(NAME test_dem_superquadric SOURCES test_superquadric.cpp LIBS dem_core LABELS quick TIMEOUT 300)
+# Benchmark (label bench): a superquadric contact's cost against a disc contact's.
+add_test(NAME bench_dem_superquadric COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_superquadric.sh ${CMAKE_BINARY_DIR}/bin/dem)
+set_tests_properties(bench_dem_superquadric PROPERTIES LABELS bench TIMEOUT 1800)

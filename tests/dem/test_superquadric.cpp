@@ -167,6 +167,37 @@ TEST(Superquadric, ContactPointAndOverlapMatchDenseSampling) {
   EXPECT_GE(tested, 25);
 }
 
+TEST(Superquadric, IntegerExponentFastPathsMatchStdPow) {
+  // n = 2 (eccentric-angle parameter, squares) and n = 4 (integer powers, sqrt and cbrt) against
+  // the general path (std::pow, polar angle) on random overlapping pairs: the same overlap to
+  // 1e-9 of itself and the same contact points to 1e-8 m (1e-6 of the size: the searches stop
+  // within about 1e-8 rad, on different parameters of the curve).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double n = trial % 2 ? 4.0 : 2.0, a = 0.01 + 0.01 * U(rng), b = a * (0.5 + 0.5 * U(rng));
+    const sq::Shape A{a, b, n}, B{b, a, n};
+    const double ti = 2 * kPi * U(rng), tj = 2 * kPi * U(rng), dir = 2 * kPi * U(rng), d = (1.6 + 0.6 * U(rng)) * a;
+    const double xj = d * std::cos(dir), yj = d * std::sin(dir);
+    sq::WarmStart wi, wj, vi, vj;
+    sq::ContactGeometry g{}, f{};
+    const bool general =
+        sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), wi, wj, g);
+    const bool fast = n == 2.0 ? sq::contact_sq_sq<2, 2>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj),
+                                                         std::sin(tj), vi, vj, f)
+                               : sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj),
+                                                         std::sin(tj), vi, vj, f);
+    ASSERT_EQ(general, fast) << "trial " << trial;
+    if (!general || !(g.delta > 0)) continue;
+    ++compared;
+    EXPECT_NEAR(f.delta, g.delta, 1e-9 * g.delta) << "trial " << trial << " n " << n;
+    EXPECT_LT(std::hypot(f.pix - g.pix, f.piy - g.piy), 1e-8) << "trial " << trial;
+    EXPECT_LT(std::hypot(f.pjx - g.pjx, f.pjy - g.pjy), 1e-8) << "trial " << trial;
+  }
+  EXPECT_GE(compared, 30);
+}
+
 /// Kinetic energy of particle i (J per thickness) from its half-step velocities.
 double kinetic(const Simulation& sim, std::size_t i) {
   const Particles& p = sim.particles();
