@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "neighbor_list.hpp"
 #include "scenes.hpp"
 #include "simulation.hpp"
 #include "superquadric.hpp"
@@ -196,6 +197,58 @@ TEST(Superquadric, IntegerExponentFastPathsMatchStdPow) {
     EXPECT_LT(std::hypot(f.pjx - g.pjx, f.pjy - g.pjy), 1e-8) << "trial " << trial;
   }
   EXPECT_GE(compared, 30);
+}
+
+TEST(Superquadric, NeighbourListsByShapeKindKeepTheirHistory) {
+  // Mixed discs and stones: every pair within reach (bounding circles + skin) is in the list of
+  // its kinds, once, i < j; springs and warm starts survive a rebuild. A disc-only scene leaves
+  // the superquadric data and lists empty.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> pos(0.0, 0.5), size(0.008, 0.012), ang(0.0, 2 * kPi);
+  Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+  for (int k = 0; k < 600; ++k)
+    if (k % 3)
+      s.add_superquadric(pos(rng), pos(rng), ang(rng), size(rng), 0.7 * size(rng), k % 2 ? 4.0 : 2.0, 0);
+    else
+      s.add_disc(pos(rng), pos(rng), 2 * size(rng), 0);
+  s.add_wall(0, 0, 0.5, 0, 1);
+  const Particles& p = s.particles;
+  const double skin = 0.002;
+  NeighborList nl;
+  nl.build(p, s.walls, skin);
+  std::size_t want[3] = {0, 0, 0}, walls[2] = {0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if (std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) < reach) ++want[p.shapes.is_sq(i) + p.shapes.is_sq(j)];
+    }
+    walls[p.shapes.is_sq(i)] += p.y[i] < p.radius[i] + skin;
+  }
+  EXPECT_EQ(nl.discs.size(), want[0]);
+  EXPECT_EQ(nl.sq_disc.size(), want[1]);
+  EXPECT_EQ(nl.sq_sq.size(), want[2]);
+  EXPECT_EQ(nl.walls.size(), walls[0]);
+  EXPECT_EQ(nl.sq_walls.size(), walls[1]);
+  for (std::size_t k = 0; k < nl.sq_sq.size(); ++k) {
+    ASSERT_LT(nl.sq_sq.i[k], nl.sq_sq.j[k]);
+    ASSERT_TRUE(p.shapes.is_sq(nl.sq_sq.i[k]) && p.shapes.is_sq(nl.sq_sq.j[k]));
+    nl.sq_sq.e_s[k] = k, nl.sq_sq.start_i[k] = {0.6, 0.8}, nl.sq_sq.start_j[k] = {double(k), 0.0};
+  }
+  for (std::size_t k = 0; k < nl.sq_disc.size(); ++k)
+    ASSERT_NE(p.shapes.is_sq(nl.sq_disc.i[k]), p.shapes.is_sq(nl.sq_disc.j[k]));
+  nl.build(p, s.walls, skin);
+  for (std::size_t k = 0; k < nl.sq_sq.size(); ++k) {
+    EXPECT_EQ(nl.sq_sq.e_s[k], double(k));
+    EXPECT_EQ(nl.sq_sq.start_i[k].c, 0.6);
+    EXPECT_EQ(nl.sq_sq.start_j[k].c, double(k));
+  }
+  Scene d = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+  for (int k = 0; k < 100; ++k) d.add_disc(pos(rng), pos(rng), 0.02, 0);
+  NeighborList dl;
+  dl.build(d.particles, d.walls, skin);
+  EXPECT_TRUE(d.particles.shapes.of_particle.empty());
+  EXPECT_EQ(dl.sq_sq.size() + dl.sq_disc.size() + dl.sq_walls.size(), 0u);
+  EXPECT_GT(dl.discs.size(), 0u);
 }
 
 /// Kinetic energy of particle i (J per thickness) from its half-step velocities.
