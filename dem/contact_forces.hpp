@@ -23,7 +23,8 @@ struct ContactStats {
 /// allocated once per size; not per contact).
 struct ThreadForces {
   std::vector<std::vector<double>> fx, fy, torque;
-  std::vector<double> sq_cos, sq_sin;  // cos and sin of each superquadric's angle this step
+  std::vector<double> sq_cos, sq_sin;                        // cos and sin of each superquadric's angle this step
+  std::vector<double> sq_theta_ref, sq_cos_ref, sq_sin_ref;  // the last angles they were exact at
   void resize(int threads, std::size_t n);
 };
 

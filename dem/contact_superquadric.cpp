@@ -15,6 +15,7 @@
 // takes std::pow.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "contact_kernel.hpp"
@@ -119,12 +120,27 @@ void add_counts(Context& c, const sq::SearchCounters& n) {
 }  // namespace
 
 void superquadric_orientations(Context& c) {
+  // cos and sin of each angle, turned from the last exact pair by the change of angle (a short
+  // Taylor series below 0.02 rad, superquadric.hpp), so that a step's usual small rotations
+  // take no sincos; never accumulated: each value is one turn from an exact reference.
   const Particles& p = c.p;
   const SuperquadricShapes& S = p.shapes;
-  c.scratch.sq_cos.resize(S.size()), c.scratch.sq_sin.resize(S.size());
+  ThreadForces& t = c.scratch;
+  if (t.sq_theta_ref.size() != S.size()) {
+    t.sq_theta_ref.assign(S.size(), std::numeric_limits<double>::quiet_NaN());
+    t.sq_cos_ref.resize(S.size()), t.sq_sin_ref.resize(S.size());
+    t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
+  }
   for (std::size_t k = 0; k < S.size(); ++k) {
-    const double th = p.theta[static_cast<std::size_t>(S.particle[k])];
-    c.scratch.sq_cos[k] = std::cos(th), c.scratch.sq_sin[k] = std::sin(th);
+    const double th = p.theta[static_cast<std::size_t>(S.particle[k])], d = th - t.sq_theta_ref[k];
+    if (!(std::abs(d) < 2e-2)) {
+      t.sq_theta_ref[k] = th, t.sq_cos_ref[k] = std::cos(th), t.sq_sin_ref[k] = std::sin(th);
+      t.sq_cos[k] = t.sq_cos_ref[k], t.sq_sin[k] = t.sq_sin_ref[k];
+      continue;
+    }
+    double cs = t.sq_cos_ref[k], sn = t.sq_sin_ref[k];
+    sq::detail::turn(cs, sn, d);
+    t.sq_cos[k] = cs, t.sq_sin[k] = sn;
   }
 }
 

@@ -180,6 +180,52 @@ inline double depth_at(const Shape& si, const Shape& sj, const Frame& f, double 
   return potential<Nj>(sj, f.c * px - f.s * py + f.tx, f.s * px + f.c * py + f.ty);
 }
 
+/// The surface point of the parameter (c, sn) and its first and second derivatives with respect
+/// to the parameter's angle phi. Polar angle: p = r u, u = (c, sn), r = S^(-1/n),
+/// S = |c/a|^n + |sn/b|^n; with A = c/a, B = sn/b (A' = -sn/a, B' = c/b, A'' = -A, B'' = -B):
+///   S' = n (|A|^(n-1) sgn(A) A' + |B|^(n-1) sgn(B) B'),
+///   S'' = n (n-1) (|A|^(n-2) A'^2 + |B|^(n-2) B'^2) - n S,
+///   (ln r)' = -S'/(n S), (ln r)'' = -(S'' S - S'^2)/(n S^2), r' = r (ln r)', r'' = r ((ln r)'' + (ln r)'^2),
+///   p' = r' u + r u_perp, p'' = r'' u + 2 r' u_perp - r u  (u_perp = (-sn, c)).
+/// Eccentric angle (N = 2): p = (a c, b sn), p' = (-a sn, b c), p'' = -p.
+template <int N>
+inline void surface_derivatives(const Shape& s, double c, double sn, double p[2], double d1[2], double d2[2]) {
+  if constexpr (N == 2) {
+    p[0] = s.a * c, p[1] = s.b * sn, d1[0] = -s.a * sn, d1[1] = s.b * c, d2[0] = -p[0], d2[1] = -p[1];
+  } else {
+    const double n = s.n, X = std::abs(c) * s.ia, Y = std::abs(sn) * s.ib;
+    const double x2 = pow_n2<N>(X, n), y2 = pow_n2<N>(Y, n), x1 = x2 * X, y1 = y2 * Y;
+    const double S = x1 * X + y1 * Y, iS = 1.0 / S, r = root_n<N>(iS, n);  // one division
+    const double Ad = -sn * s.ia, Bd = c * s.ib;                           // A', B'
+    const double S1 = n * (std::copysign(x1, c) * Ad + std::copysign(y1, sn) * Bd);
+    const double S2 = n * (n - 1.0) * (x2 * Ad * Ad + y2 * Bd * Bd) - n * S;
+    const double in = 1.0 / n, e1 = S1 * iS, L1 = -e1 * in, L2 = -(S2 * iS - e1 * e1) * in;
+    const double r1 = r * L1, r2 = r * (L2 + L1 * L1);
+    p[0] = r * c, p[1] = r * sn;
+    d1[0] = r1 * c - r * sn, d1[1] = r1 * sn + r * c;
+    d2[0] = r2 * c - 2.0 * r1 * sn - r * c, d2[1] = r2 * sn + 2.0 * r1 * c - r * sn;
+  }
+}
+
+/// g = F_j at i's surface point of the parameter (c, sn), and dg/dphi, d2g/dphi2:
+///   g' = grad F . q',  g'' = q'^T H q' + grad F . q''  (q = R p + t in j's frame; H diagonal).
+template <int Ni, int Nj>
+inline double depth_derivatives(const Shape& si, const Shape& sj, const Frame& f, double c, double sn, double& g1,
+                                double& g2) {
+  double p[2], d1[2], d2[2];
+  surface_derivatives<Ni>(si, c, sn, p, d1, d2);
+  const double qx = f.c * p[0] - f.s * p[1] + f.tx, qy = f.s * p[0] + f.c * p[1] + f.ty;
+  const double q1x = f.c * d1[0] - f.s * d1[1], q1y = f.s * d1[0] + f.c * d1[1];
+  const double q2x = f.c * d2[0] - f.s * d2[1], q2y = f.s * d2[0] + f.c * d2[1];
+  const double n = sj.n, U = std::abs(qx) * sj.ia, V = std::abs(qy) * sj.ib;
+  const double u2 = pow_n2<Nj>(U, n), v2 = pow_n2<Nj>(V, n), u1 = u2 * U, v1 = v2 * V;
+  const double Fx = std::copysign(n * sj.ia * u1, qx), Fy = std::copysign(n * sj.ib * v1, qy);
+  const double Hxx = n * (n - 1.0) * sj.ia * sj.ia * u2, Hyy = n * (n - 1.0) * sj.ib * sj.ib * v2;
+  g1 = Fx * q1x + Fy * q1y;
+  g2 = Hxx * q1x * q1x + Hyy * q1y * q1y + Fx * q2x + Fy * q2y;
+  return u1 * U + v1 * V - 1.0;
+}
+
 /// Search statistics (for the bench and the tests): calls, Newton iterations, fallbacks.
 struct SearchCounters {
   long calls = 0, iterations = 0, cold = 0, fallbacks = 0;
@@ -232,12 +278,12 @@ inline const Circle64& circle64() {
 /// The point of i's surface deepest in j's potential, as the direction w = (cos phi, sin phi) of
 /// its polar angle, and that potential. `w` holds the warm start (the last step's contact point;
 /// none: 32 samples over the whole surface pick the start). Newton's method on dg/dphi = 0 with
-/// central differences (h = 1e-4 rad, evaluated by rotating the direction: no sincos), steps at
-/// most 0.25 rad. Converged when the step is below 1e-4 rad (taken, without evaluating again:
-/// the error after it is of order 1e-8 rad times g'''/g'', 1e-10 m on a 1 cm stone) or the predicted decrease of g is
-/// below 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the overlap is not). Not
-/// converged in 12 iterations, or a concave g on the way: the fallback samples 64 points and refines the best bracket
-/// by golden section.
+/// the exact derivatives (depth_derivatives: one evaluation a step; the direction turned by the
+/// step without sincos), steps at most 0.25 rad. Converged when the step is below 1e-4 rad (taken, without evaluating
+/// again: the error after it is of order 1e-8 rad times g'''/g'', 1e-10 m on a 1 cm stone) or the predicted decrease of
+/// g is below 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the overlap is
+/// not). Not converged in 12 iterations, or a concave g on the way: the fallback samples 64 points and refines the best
+/// bracket by golden section.
 template <int Ni, int Nj>
 double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, SearchCounters* count = nullptr) {
   auto g_at = [&](double t) { return depth_at<Ni, Nj>(si, sj, f, std::cos(t), std::sin(t)); };
@@ -256,14 +302,10 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, S
     const int k = sample(2);
     c = circle.c[k], sn = circle.s[k];
   }
-  constexpr double h = 1e-4;
-  const double ch = std::cos(h), sh = std::sin(h);
   for (int it = 0; it < 12; ++it) {
     if (count) ++count->iterations;
-    const double g0 = depth_at<Ni, Nj>(si, sj, f, c, sn);
-    const double gp = depth_at<Ni, Nj>(si, sj, f, c * ch - sn * sh, sn * ch + c * sh);
-    const double gm = depth_at<Ni, Nj>(si, sj, f, c * ch + sn * sh, sn * ch - c * sh);
-    const double d1 = (gp - gm) * (0.5 / h), d2 = (gp - 2.0 * g0 + gm) * (1.0 / (h * h));
+    double d1, d2;
+    const double g0 = depth_derivatives<Ni, Nj>(si, sj, f, c, sn, d1, d2);
     if (!(d2 > 0.0)) break;
     const double step = std::clamp(-d1 / d2, -0.25, 0.25);
     if (0.5 * std::abs(d1 * step) < 1e-14) {  // flat: stay

@@ -61,6 +61,31 @@ TEST(Superquadric, SupportPointIsOnTheSurfaceWithThatNormal) {
     }
 }
 
+template <int Ni, int Nj>
+void check_derivatives(const sq::Shape& A, const sq::Shape& B) {
+  // dg/dphi and d2g/dphi2 of depth_derivatives against central differences of depth_at (h 1e-5:
+  // truncation 1e-10 relative, round-off 1e-16 / h^2 = 1e-6 for the second): 1e-6 and 1e-4.
+  const sq::Frame f =
+      sq::relative_frame(0, 0, std::cos(0.4), std::sin(0.4), 0.025, 0.004, std::cos(1.1), std::sin(1.1));
+  const double h = 1e-5;
+  for (double t = 0.1; t < 2 * kPi; t += 0.29) {
+    double g1, g2;
+    const double g = sq::depth_derivatives<Ni, Nj>(A, B, f, std::cos(t), std::sin(t), g1, g2);
+    const double gp = sq::depth_at<Ni, Nj>(A, B, f, std::cos(t + h), std::sin(t + h));
+    const double gm = sq::depth_at<Ni, Nj>(A, B, f, std::cos(t - h), std::sin(t - h));
+    const double g_plain = sq::depth_at<Ni, Nj>(A, B, f, std::cos(t), std::sin(t));
+    EXPECT_NEAR(g, g_plain, 1e-14 * (1 + std::abs(g)));
+    EXPECT_NEAR(g1, (gp - gm) / (2 * h), 1e-6 * (1 + std::abs(g1))) << "t " << t << " n " << A.n << ", " << B.n;
+    EXPECT_NEAR(g2, (gp - 2 * g + gm) / (h * h), 1e-4 * (1 + std::abs(g2))) << "t " << t << " n " << A.n;
+  }
+}
+
+TEST(Superquadric, SearchDerivativesMatchFiniteDifferences) {
+  check_derivatives<0, 0>({0.015, 0.01, 3.3}, {0.012, 0.009, 6.0});
+  check_derivatives<2, 4>({0.015, 0.01, 2.0}, {0.012, 0.009, 4.0});
+  check_derivatives<4, 2>({0.015, 0.01, 4.0}, {0.012, 0.009, 2.0});
+}
+
 /// The reference contact of eqs. (23)-(29) by dense sampling: M polar angles of each surface.
 sq::ContactGeometry brute_force(const sq::Shape& si, double xi, double yi, double ti, const sq::Shape& sj, double xj,
                                 double yj, double tj, double& gmin_i, int M = 300000) {
