@@ -8,11 +8,11 @@
 //   F_i = -f_n n - f_s t, torque_i = r_i x F_i; F_j = -F_i, torque_j = r_j x F_j.
 // One force at one point, equal and opposite: momentum and angular momentum are conserved.
 //
-// Per pair: the bounding circles (the neighbour list's radius, max(a, b)) are the broad phase
-// and the first, cheapest separating test; the second is the bounding boxes along the line of the
-// centres (a separating axis: a|u_x| + b|u_y| summed over both < |x_j - x_i|, superquadric.hpp), then the warm-started
-// search. Exponents 2 and 4 take integer powers (templates on the exponent class); any other n
-// takes std::pow.
+// Per pair: the bounding circles (the neighbour list's radius, the shape's farthest point) are
+// the broad phase and the first, cheapest separating test; the second is the bounding boxes
+// along the line of the centres (a separating axis: a|u_x| + b|u_y| summed over both below
+// |x_j - x_i|), then the warm-started search. Exponents 2 and 4 take integer powers (templates on the exponent class);
+// any other n takes std::pow.
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -5,7 +5,8 @@
 //   Geometric potential (22): F(x, y) = (|x|/a)^n + (|y|/b)^n - 1, < 0 inside, > 0 outside.
 //   Surface by the polar angle phi: p(phi) = r(phi) (cos phi, sin phi),
 //     r(phi) = ((|cos phi|/a)^n + (|sin phi|/b)^n)^(-1/n), smooth for n >= 2 (a parameter of the
-//     usual kind, x = a cos^(2/n) t, has an infinite derivative at a face centre when n > 2).
+//     usual kind, x = a cos^(2/n) t, has an infinite derivative at a face centre when n > 2);
+//     an ellipse (n = 2) by its eccentric angle, (a cos t, b sin t), which is smooth too.
 //   Contact point (23)-(25): the point of i's surface deepest in j's potential, min over phi of
 //     F_j(p_i(phi)) with p_i moved into j's frame (24); and the same with i and j swapped. No
 //     negative value: no contact.
@@ -156,7 +157,7 @@ inline void support(const Shape& s, double ux, double uy, double& x, double& y) 
 }
 
 /// The warm start of a contact-point search: the unit direction (cos phi, sin phi) of the last
-/// contact point's polar angle in the particle's frame; c = NaN: none.
+/// contact point's surface parameter (polar or, for n = 2, eccentric angle); c = NaN: none.
 struct WarmStart {
   double c = std::numeric_limits<double>::quiet_NaN(), s = 0.0;
 };
