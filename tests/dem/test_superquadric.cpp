@@ -332,6 +332,69 @@ TEST(Superquadric, SmallPileStaysAtRest) {
   EXPECT_GE(sim.contacts().contacts, 7);  // 3 on the floor, 4 between the layers (and the pushed-out stones)
 }
 
+TEST(Superquadric, RestsOnADiscAndOnASlope) {
+  // An n = 4 stone on top of a fixed disc (R 15 mm, the stone's face centre on the disc's top)
+  // stays there with the overlap m g / k_n (the stone's point nearest the disc's centre lies on
+  // the centres' line, so the circles' overlap is the geometric one); on a 20 degree slope with
+  // friction 0.5 it sticks (tan 20 = 0.36 < 0.5): once its tangential spring has taken the load
+  // (1 s: the spring's damped oscillation, zeta_s 0.46, decays by e^-18), it moves less than 1e-9 m
+  // in the next second.
+  const double a = 0.015, b = 0.01, n = 4.0;
+  const double m = 2650 * sq::area(a, b, n), delta = m * 9.81 / 6.2e3;
+  {
+    Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+    s.add_disc(0.0, 0.0, 0.03, 0, kFixed);
+    s.add_superquadric(0.0, 0.015 + b - delta, 0.0, a, b, n, 0);
+    Simulation sim(std::move(s));
+    sim.advance(50000);
+    const Particles& p = sim.particles();
+    EXPECT_NEAR(p.y[1], 0.015 + b - delta, 1e-12);
+    EXPECT_LT(std::hypot(p.vx[1], p.vy[1]), 1e-9);  // round-off rocks it by 7e-11 rad
+    EXPECT_LT(std::abs(p.theta[1]), 1e-9);
+  }
+  {
+    const double th = 20.0 * kPi / 180;
+    Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+    s.add_wall(-std::cos(th), std::sin(th), std::cos(th), -std::sin(th), 1);  // down to the right
+    // the stone's long face on the slope, at the static overlap
+    const double d = b - m * 9.81 * std::cos(th) / 6.2e3;
+    s.add_superquadric(d * std::sin(-th), d * std::cos(th), -th, a, b, n, 0);
+    Simulation sim(std::move(s));
+    sim.advance(50000);  // the tangential spring takes the load
+    const double x0 = sim.particles().x[0], y0 = sim.particles().y[0];
+    sim.advance(50000);
+    const Particles& p = sim.particles();
+    std::printf("stone on a 20 degree slope: moved %.3g m in 1 s\n", std::hypot(p.x[0] - x0, p.y[0] - y0));
+    EXPECT_LT(std::hypot(p.x[0] - x0, p.y[0] - y0), 1e-9);
+  }
+}
+
+TEST(Superquadric, StoneAndDiscCollisionKeepsEnergy) {
+  // c_n = 0, no tangential law: an n = 4 stone (and an n = 3.3 one) hits a free disc of 24 mm
+  // head-on and off-centre (5 mm) while spinning at 10 rad/s: kinetic energy kept within 0.5 %
+  // (head-on) and 2 % (oblique); momentum exactly (one force on both).
+  for (double n : {4.0, 3.3})
+    for (double offset : {0.0, 0.005}) {
+      PairLaw law = table1_rubble_rubble();
+      law.c_n = 0, law.tangential = TangentialModel::None;
+      Scene s = two_material_scene(law, 1e-5, 0, 0);
+      s.add_superquadric(0.0, 0.0, 0.2 * offset / 0.005, 0.015, 0.01, n, 0);
+      s.add_disc(0.015 + 0.012 + 2e-3, offset, 0.024, 0);
+      s.particles.vx[0] = 0.5, s.particles.omega[0] = offset > 0 ? 10.0 : 0.0;
+      Simulation sim(std::move(s));
+      const double e0 = kinetic(sim, 0) + kinetic(sim, 1);
+      const double px0 = sim.particles().mass[0] * 0.5;
+      sim.advance(20000);
+      const Particles& p = sim.particles();
+      const double e1 = kinetic(sim, 0) + kinetic(sim, 1), px1 = p.mass[0] * p.vx[0] + p.mass[1] * p.vx[1];
+      std::printf("stone n %.2g on a disc, offset %.3g m: energy change %.3g %%, disc speed %.3g m/s\n", n, offset,
+                  100 * (e1 / e0 - 1), std::hypot(p.vx[1], p.vy[1]));
+      EXPECT_GT(std::hypot(p.vx[1], p.vy[1]), 0.1);  // they did collide
+      EXPECT_LT(std::abs(e1 / e0 - 1), offset > 0 ? 0.02 : 0.005);
+      EXPECT_NEAR(px1, px0, 1e-12);
+    }
+}
+
 /// Two stones colliding (no gravity, no friction): i from the left at v0, j at rest, j's centre
 /// offset by `offset` across the line of motion; i spins at omega0. Returns the kinetic energy
 /// before and after, and the largest rise of the energy (kinetic + 0.5 k_n delta^2 from the
