@@ -55,7 +55,10 @@ bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i
     const double ux = dx / d, uy = dy / d;
     const double hi = support_bound(si, ci * ux + s_i * uy, -s_i * ux + ci * uy);
     const double hj = support_bound(sj, cj * ux + s_j * uy, -s_j * ux + cj * uy);
-    if (hi + hj < d) return false;
+    if (hi + hj < d) {
+      w_i = w_j = sq::WarmStart{};  // not followed while apart
+      return false;
+    }
   }
   return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count);
 }
@@ -155,7 +158,7 @@ void sq_sq(Context& c) {
     const int i = L.i[k], j = L.j[k];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
     if (dx * dx + dy * dy >= rs * rs) {  // bounding circles apart
-      L.e_s[k] = 0.0;
+      L.e_s[k] = 0.0, L.start_i[k] = L.start_j[k] = sq::WarmStart{};
       continue;
     }
     const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
@@ -185,7 +188,7 @@ void sq_disc(Context& c) {
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= rs * rs) {
-      L.e_s[k] = 0.0;
+      L.e_s[k] = 0.0, L.start_i[k] = sq::WarmStart{};
       continue;
     }
     const auto a = static_cast<std::size_t>(S.of_particle[i]);
@@ -194,8 +197,11 @@ void sq_disc(Context& c) {
     ContactGeometry g;
     const bool closed = by_class(si.n, [&](auto N) {
       const double d = std::sqrt(d2), ux = dx / d, uy = dy / d;  // separating axis: h_i(u) + R < d
-      return !(d > 0 && support_bound(si, cs[a] * ux + sn[a] * uy, -sn[a] * ux + cs[a] * uy) + R < d) &&
-             sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.start_i[k], g, &count);
+      if (d > 0 && support_bound(si, cs[a] * ux + sn[a] * uy, -sn[a] * ux + cs[a] * uy) + R < d) {
+        L.start_i[k] = sq::WarmStart{};
+        return false;
+      }
+      return sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.start_i[k], g, &count);
     });
     if (!closed) {
       L.e_s[k] = 0.0;

@@ -336,15 +336,25 @@ struct ContactGeometry {
 };
 
 /// Contact of the superquadrics i and j at (x, y, cos theta, sin theta); w_i, w_j hold and
-/// return the warm starts. Returns false (geometry untouched) when i has no point inside j.
+/// return the warm starts (a kernel drops both when the pair's bounding circles or boxes are
+/// apart, so that a pair that comes back starts from samples). Returns false (geometry untouched)
+/// when i has no point inside j.
 template <int Ni, int Nj>
 bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                    double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
                    SearchCounters* count = nullptr) {
   const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
-  if (deepest<Ni, Nj>(si, sj, fij, w_i, count) >= 0.0) return false;
+  if (deepest<Ni, Nj>(si, sj, fij, w_i, count) >= 0.0) {
+    w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
+    return false;
+  }
   const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
-  deepest<Nj, Ni>(sj, si, fji, w_j, count);
+  // Two convex shapes that overlap each have a point inside the other: a warm start that ends
+  // outside followed a minimum that is no longer the deepest; search again from samples.
+  if (deepest<Nj, Ni>(sj, si, fji, w_j, count) >= 0.0) {
+    w_j = WarmStart{};
+    deepest<Nj, Ni>(sj, si, fji, w_j, count);
+  }
   double px, py, nx, ny;
   surface<Ni>(si, w_i.c, w_i.s, px, py);
   g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);

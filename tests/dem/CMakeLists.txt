@@ -10,7 +10,7 @@ set(DEM_LAYOUT_CHECK "${CMAKE_SOURCE_DIR}/../shared/tools/check_layout.py" CACHE
 cosim_add_test(NAME test_dem_cases SOURCES test_cases.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_cases PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_cases dem)
-# The poured heap of superquadric stones against discs (about 6 s): verification only.
+# The poured heap of superquadric stones against discs (about 15 s): verification only.
 add_test(NAME verify_dem_superquadric_heap COMMAND test_dem_cases --gtest_filter=DemCases.SuperquadricHeap*
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(verify_dem_superquadric_heap PROPERTIES LABELS verification TIMEOUT 300

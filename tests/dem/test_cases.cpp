@@ -211,10 +211,10 @@ TEST(DemCases, SuperquadricShapesAreWrittenAndReadBack) {
 }
 
 TEST(DemCases, SuperquadricHeapStandsSteeperThanDiscs) {
-  // Verification (COSIM_VERIFICATION=1, ctest label verification; about 6 s): 360 angular stones
-  // (n = 4, b/a 0.7) and 360 discs of the same areas dropped from the same lattice; the stones'
-  // heap stands steeper than the discs' by more than 3 degrees (tools/dem_heap.py). Measured:
-  // stones 10.0 deg, discs 3.8 deg.
+  // Verification (COSIM_VERIFICATION=1, ctest label verification; about 15 s): 360 angular stones
+  // (n = 4, b/a 0.7) and 360 discs of the same areas poured from the same hopper; the stones' heap
+  // stands steeper than the discs' by more than 3 degrees (tools/dem_heap.py). Measured: stones
+  // 20.7 deg (flanks 18.0, 23.5), discs 5.4 deg (6.7, 4.2; 88 discs rolled away from the heap).
   if (!std::getenv("COSIM_VERIFICATION")) GTEST_SKIP() << "verification: set COSIM_VERIFICATION=1";
   ASSERT_EQ(sh(dem_run("superquadric_heap.toml", "heap_stones.h5")).code, 0);
   ASSERT_EQ(

@@ -185,6 +185,13 @@ TEST(Superquadric, ContactPointAndOverlapMatchDenseSampling) {
     sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti + 0.01), std::sin(ti + 0.01), B, xj + dx, yj + dy, std::cos(tj),
                             std::sin(tj), ci, cj, gc);
     EXPECT_NEAR(gw.delta, gc.delta, 1e-6 * ref.delta);
+    // a stale warm start of j's point (the far side of j) is searched again from samples: the
+    // same contact as a cold start, not a minimum outside i
+    sq::WarmStart si_ok = phi_i, sj_bad{-phi_j.c, -phi_j.s};
+    sq::ContactGeometry gs{};
+    sq::contact_sq_sq<0, 0>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), si_ok, sj_bad,
+                            gs);
+    EXPECT_NEAR(gs.delta, g.delta, 1e-6 * ref.delta) << "trial " << trial;
   }
   std::printf(
       "pairs %d (and %d with the circles apart): worst overlap error %.3g %%, worst contact-point error %.3g %% of the "
