@@ -30,6 +30,11 @@ add_dependencies(test_dem_guards dem)
 
 # Superquadric stones: mass properties, contact geometry against dense sampling, dynamics.
 cosim_add_test(NAME test_dem_superquadric SOURCES test_superquadric.cpp LIBS dem_core LABELS quick TIMEOUT 300)
+# The warm-started contact search against a cold one over a hopper pour (about 15 s): verification only.
+add_test(NAME verify_dem_superquadric_search COMMAND test_dem_superquadric
+         --gtest_filter=Superquadric.WarmSearchAgreesWithColdInAHopperPour WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(verify_dem_superquadric_search PROPERTIES LABELS verification TIMEOUT 300
+                     ENVIRONMENT COSIM_VERIFICATION=1)
 # Benchmark (label bench): a superquadric contact's cost against a disc contact's.
 add_test(NAME bench_dem_superquadric COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_superquadric.sh ${CMAKE_BINARY_DIR}/bin/dem)
 set_tests_properties(bench_dem_superquadric PROPERTIES LABELS bench TIMEOUT 1800)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 
@@ -281,6 +282,52 @@ TEST(Superquadric, NeighbourListsByShapeKindKeepTheirHistory) {
   EXPECT_TRUE(d.particles.shapes.of_particle.empty());
   EXPECT_EQ(dl.sq_sq.size() + dl.sq_disc.size() + dl.sq_walls.size(), 0u);
   EXPECT_GT(dl.discs.size(), 0u);
+}
+
+TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
+  // Verification (COSIM_VERIFICATION=1, about 15 s): the stones of superquadric_heap.toml poured
+  // from its hopper for 3 s; every 10th step every stone pair whose warm start is set is searched
+  // again from samples: the warm search finds the same contacts (none missed, none extra) and the
+  // same overlaps (to 1e-3). Measured: 4.07 million checks, no difference (over 4 s: 5.8 million).
+  if (!std::getenv("COSIM_VERIFICATION")) GTEST_SKIP() << "verification: set COSIM_VERIFICATION=1";
+  PairLaw law = stiffened(table1_rubble_rubble(), 100);
+  Scene s = two_material_scene(law, 4e-5, 0, -9.81);
+  const ParticleRows rows =
+      read_particle_csv(std::string(COSIM_SOURCE_DIR) + "/cases/verification/superquadric_heap_stones.csv");
+  for (const SuperquadricRow& r : rows.superquadrics) s.add_superquadric(r.x, r.y, r.theta, r.a, r.b, r.n, 0);
+  s.add_wall(-3, 0, 3, 0, 1);
+  s.add_wall(-0.7, 1.65, -0.06, 0.5, 1);
+  s.add_wall(0.06, 0.5, 0.7, 1.65, 1);
+  Simulation sim(std::move(s));
+  long checked = 0, missed = 0, extra = 0, differ = 0;
+  for (long k = 1; k <= 75000; ++k) {
+    sim.step();
+    if (k % 10) continue;
+    const Particles& p = sim.particles();
+    const SuperquadricShapes& S = p.shapes;
+    const SqPairs& L = sim.neighbors().sq_sq;
+    for (std::size_t q = 0; q < L.size(); ++q) {
+      if (!std::isfinite(L.start_i[q].c)) continue;
+      const int i = L.i[q], j = L.j[q];
+      const auto a = std::size_t(S.of_particle[i]), b = std::size_t(S.of_particle[j]);
+      const sq::Shape si{S.a[a], S.b[a], S.n[a]}, sj{S.a[b], S.b[b], S.n[b]};
+      sq::WarmStart wi = L.start_i[q], wj = L.start_j[q], ci, cj;
+      sq::ContactGeometry g{}, h{};
+      const double c_i = std::cos(p.theta[i]), s_i = std::sin(p.theta[i]);
+      const double c_j = std::cos(p.theta[j]), s_j = std::sin(p.theta[j]);
+      const bool warm = sq::contact_sq_sq<4, 4>(si, p.x[i], p.y[i], c_i, s_i, sj, p.x[j], p.y[j], c_j, s_j, wi, wj, g);
+      const bool cold = sq::contact_sq_sq<4, 4>(si, p.x[i], p.y[i], c_i, s_i, sj, p.x[j], p.y[j], c_j, s_j, ci, cj, h);
+      ++checked;
+      missed += cold && !warm, extra += warm && !cold;
+      differ += warm && cold && std::abs(g.delta - h.delta) > 1e-3 * std::max(1e-6, std::abs(h.delta));
+    }
+  }
+  std::printf("hopper pour: %ld warm searches checked, %ld missed, %ld extra, %ld overlaps differ\n", checked, missed,
+              extra, differ);
+  EXPECT_GT(checked, 1000000);
+  EXPECT_EQ(missed, 0);
+  EXPECT_EQ(extra, 0);
+  EXPECT_EQ(differ, 0);
 }
 
 /// Kinetic energy of particle i (J per thickness) from its half-step velocities.
