@@ -39,6 +39,33 @@ CaseScene load(const std::string& extra, const std::vector<std::string>& sets = 
   return scene_from_case(cosim::load_case_text(std::string(kBase) + extra, "test.toml", sets));
 }
 
+TEST(CaseScene, SuperquadricStonesFromTheCase) {
+  // [[dem.superquadric]]: shape, angle, material, velocity; mass from the exact area (REFERENCES
+  // 6.4, n = 4: A = 3.708149 a b); a disc-only case has no superquadric data at all.
+  const CaseScene cs = load(R"(
+[[dem.superquadric]]
+x = 0.2
+y = 0.3
+theta = 0.5
+a = 0.02
+b = 0.01
+material = "stone"
+velocity = [0.1, 0.0, 2.0]
+)");
+  const Particles& p = cs.scene.particles;
+  ASSERT_EQ(p.shapes.size(), 1u);
+  const std::size_t i = std::size_t(p.shapes.particle[0]);
+  EXPECT_EQ(p.shapes.a[0], 0.02);
+  EXPECT_EQ(p.shapes.b[0], 0.01);
+  EXPECT_EQ(p.shapes.n[0], 4.0);
+  EXPECT_EQ(p.theta[i], 0.5);
+  EXPECT_EQ(p.vx[i], 0.1);
+  EXPECT_EQ(p.omega[i], 2.0);
+  EXPECT_NEAR(p.mass[i], 2650.0 * 3.708149 * 0.02 * 0.01, 2650.0 * 1e-6 * 0.02 * 0.01);
+  EXPECT_EQ(p.shapes.of_particle.size(), p.size());
+  EXPECT_TRUE(load("").scene.particles.shapes.of_particle.empty());
+}
+
 TEST(CaseScene, PairsDefaultToTable1ByKind) {
   const CaseScene cs = load("");
   const Scene& s = cs.scene;

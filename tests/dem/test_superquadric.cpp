@@ -358,6 +358,21 @@ TEST(Superquadric, RestsOnAWall) {
     }
 }
 
+TEST(Superquadric, SubmergedStoneRestsOnItsSubmergedWeight) {
+  // Below still water a stone weighs (rho_s - rho_w) g A t with A its exact area (not pi R^2 of
+  // its bounding circle): resting on the floor its overlap is that over k_n, to 1e-12 m.
+  const double a = 0.015, b = 0.01, n = 4.0, A = sq::area(a, b, n);
+  const double delta = (2650.0 - 1000.0) * 9.81 * A / 6.2e3;
+  Scene s = two_material_scene(table1_rubble_rubble(), 2e-5, 0, -9.81);
+  s.settings.still_water_level = 1.0;
+  s.add_superquadric(0.0, b - delta, 0.0, a, b, n, 0);
+  s.add_wall(-1, 0, 1, 0, 1);
+  Simulation sim(std::move(s));
+  sim.advance(50000);
+  EXPECT_NEAR(sim.particles().y[0], b - delta, 1e-12);
+  EXPECT_LT(std::abs(sim.particles().vy[0]), 1e-12);
+}
+
 TEST(Superquadric, SmallPileStaysAtRest) {
   // Three n = 4 stones side by side on the floor and two on top of them in the gaps (a pile of
   // 5, friction 0.5, Table 1's rubble law): settled for 1 s from a small gap, the pile then moves
