@@ -18,7 +18,7 @@ Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
     std::vector<double> e_s, we_s;
     for (const Scene::Spring& s : scene_.springs) i.push_back(s.i), j.push_back(s.j), e_s.push_back(s.e_s);
     for (const Scene::Spring& s : scene_.wall_springs) wi.push_back(s.i), w.push_back(s.j), we_s.push_back(s.e_s);
-    neighbors_.seed(i, j, e_s, wi, w, we_s);
+    neighbors_.seed(scene_.particles, i, j, e_s, wi, w, we_s);
   }
 }
 
@@ -45,6 +45,8 @@ void Simulation::broad_phase() {
 void Simulation::contact_phase() {
   stats_ = contact_forces(scene_.particles, scene_.walls, scene_.laws, neighbors_, scene_.settings.dt, thread_forces_,
                           scene_.settings.threads);
+  search_totals_.searches += stats_.sq_searches, search_totals_.iterations += stats_.sq_iterations;
+  search_totals_.fallbacks += stats_.sq_fallbacks, search_totals_.contact_steps += stats_.contacts;
 }
 
 void Simulation::external_forces() {

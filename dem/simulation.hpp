@@ -48,6 +48,11 @@ class Simulation {
   PanelLoad& panel_load() { return panels_; }
   /// Change the step (a replay of a coupled run takes each window's recorded sub-step).
   void set_dt(double dt) { scene_.settings.dt = dt; }
+  /// Superquadric contact-point searches since the start: searches, Newton iterations, fallbacks.
+  struct SearchTotals {
+    long searches = 0, iterations = 0, fallbacks = 0, contact_steps = 0;  // contact_steps: closed contacts x steps
+  };
+  const SearchTotals& search_totals() const { return search_totals_; }
   /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
   /// from the half-step velocities.
   double kinetic_energy() const;
@@ -69,6 +74,7 @@ class Simulation {
   ThreadForces thread_forces_;
   PhaseTimes times_;
   PanelLoad panels_;
+  SearchTotals search_totals_;
   double skin_ = 0;
   double t_ = 0;
   long steps_ = 0;

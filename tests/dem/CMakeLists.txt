@@ -10,6 +10,11 @@ set(DEM_LAYOUT_CHECK "${CMAKE_SOURCE_DIR}/../shared/tools/check_layout.py" CACHE
 cosim_add_test(NAME test_dem_cases SOURCES test_cases.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_cases PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_cases dem)
+# The poured heap of superquadric stones against discs (about 15 s): verification only.
+add_test(NAME verify_dem_superquadric_heap COMMAND test_dem_cases --gtest_filter=DemCases.SuperquadricHeap*
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(verify_dem_superquadric_heap PROPERTIES LABELS verification TIMEOUT 300
+                     ENVIRONMENT COSIM_VERIFICATION=1)
 
 # Benchmark (label bench, not part of the default run): particle-steps per CPU second of the
 # packing case at 1,000 / 10,000 / 50,000 discs.
@@ -37,3 +42,14 @@ cosim_add_test(NAME test_dem_wave_pressure SOURCES test_wave_pressure.cpp LIBS d
 cosim_add_test(NAME test_dem_model_wave SOURCES test_model_wave.cpp LIBS dem_core cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_model_wave PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_model_wave dem)
+
+# Superquadric stones: mass properties, contact geometry against dense sampling, dynamics.
+cosim_add_test(NAME test_dem_superquadric SOURCES test_superquadric.cpp LIBS dem_core LABELS quick TIMEOUT 300)
+# The warm-started contact search against a cold one over a hopper pour (about 15 s): verification only.
+add_test(NAME verify_dem_superquadric_search COMMAND test_dem_superquadric
+         --gtest_filter=Superquadric.WarmSearchAgreesWithColdInAHopperPour WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(verify_dem_superquadric_search PROPERTIES LABELS verification TIMEOUT 300
+                     ENVIRONMENT COSIM_VERIFICATION=1)
+# Benchmark (label bench): a superquadric contact's cost against a disc contact's.
+add_test(NAME bench_dem_superquadric COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_superquadric.sh ${CMAKE_BINARY_DIR}/bin/dem)
+set_tests_properties(bench_dem_superquadric PROPERTIES LABELS bench TIMEOUT 1800)
