@@ -366,7 +366,7 @@ Config config_from_case(const cosim::Case& c) {
   for (std::size_t k = 0; k < c.count("flume.damping"); ++k) {
     const cosim::Case d = c.item("flume.damping", k);
     const DampingZone z{d.real("x0"), d.real("x1"), d.real("strength")};
-    if (!(z.x1 > z.x0)) d.fail("x1", "a damping zone needs x1 > x0");
+    if (z.x1 == z.x0) d.fail("x1", "a damping zone needs x1 != x0 (x1 < x0: a zone rising towards the left)");
     if (!ex.holds(z.x0) || !ex.holds(z.x1)) d.fail("x1", "the zone reaches beyond the domain, " + ex.text());
     cfg.damping.push_back(z);
   }

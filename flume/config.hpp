@@ -63,8 +63,9 @@ struct WaveMakerSpec {
   std::vector<double> series_eta;       // series: the samples (m)
 };
 
-/// A damping zone (sponge): a relaxation of the velocity towards rest over [x0, x1], its
-/// strength rising from 0 at x0 to `strength` at x1 as ((x - x0) / (x1 - x0))^2 (1/s).
+/// A damping zone (sponge): a relaxation of the velocity towards rest between x0 and x1, its
+/// strength rising from 0 at x0 to `strength` at x1 as ((x - x0) / (x1 - x0))^2 (1/s); x1 < x0 is a
+/// zone on the left, strongest at its left end x1.
 struct DampingZone {
   double x0 = 0, x1 = 0, strength = 0;
 };

@@ -1,4 +1,5 @@
-// Damping zones (sponge layers): the velocity relaxes towards rest inside [x0, x1],
+// Damping zones (sponge layers): the velocity relaxes towards rest between x0 and x1 (x1 < x0:
+// a zone on the left of the flume, strongest at its left end),
 //
 //   a = -s(x) u,   s(x) = S ((x - x0) / (x1 - x0))^2   (1/s),   on u (x-faces) and v (y-faces),
 //
@@ -23,8 +24,11 @@ class Damping final : public MomentumTerm {
     sv_.assign(std::size_t(g.nfy()), 0.0);
     auto s = [&](double x) {
       double r = 0;
-      for (const DampingZone& z : zones)
-        if (x > z.x0 && x <= z.x1) r = std::max(r, z.strength * std::pow((x - z.x0) / (z.x1 - z.x0), 2));
+      for (const DampingZone& z : zones) {
+        // x1 < x0: the zone lies on [x1, x0] and rises towards the left
+        const bool in = z.x1 > z.x0 ? (x > z.x0 && x <= z.x1) : (x < z.x0 && x >= z.x1);
+        if (in) r = std::max(r, z.strength * std::pow((x - z.x0) / (z.x1 - z.x0), 2));
+      }
       return r;
     };
     for (int j = 0; j < g.ny; ++j)

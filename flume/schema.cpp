@@ -108,8 +108,9 @@ void declare_flume_keys(Schema& s) {
       .optional();
 
   s.table_array("flume.damping",
-                "A damping zone: the velocity relaxes to rest at the rate S ((x - x0) / (x1 - x0))^2 over [x0, x1], "
-                "so waves die out before the end wall instead of reflecting.");
+                "A damping zone: the velocity relaxes to rest at the rate S ((x - x0) / (x1 - x0))^2 between x0 and x1 "
+                "(x1 < x0: a zone on the left, strongest at x1), so waves die out before the end wall instead of "
+                "reflecting.");
   s.real("flume.damping[].x0", std::nullopt, "m", Range::any(), "Start of the zone (no damping there).");
   s.real("flume.damping[].x1", std::nullopt, "m", Range::any(), "End of the zone (full damping).");
   s.real("flume.damping[].strength", 10.0, "1/s", Range::positive(),

@@ -108,3 +108,11 @@ set_tests_properties(flume_porous_dambreak PROPERTIES LABELS quick TIMEOUT 300)
 # The caisson: panel pressures and force in still water (hydrostatic, uplift from the pores), an
 # outline off the faces refused, a moving wall as a piston against Biesel (kh = 1).
 cosim_add_test(NAME flume_caisson SOURCES test_caisson.cpp LIBS flume_case LABELS quick TIMEOUT 300)
+# Standing waves on a fixed vertical caisson against Sainflou (force under crest and trough, profile).
+add_test(NAME flume_wall_pressure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wall_pressure.sh ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wall_pressure)
+set_tests_properties(flume_wall_pressure PROPERTIES LABELS quick TIMEOUT 300)
+# The paper's forced oscillation: the two radiated heights, the walls' power against the radiated flux.
+add_test(NAME flume_forced_oscillation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_forced_oscillation.sh
+         ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/forced_oscillation)
+set_tests_properties(flume_forced_oscillation PROPERTIES LABELS quick TIMEOUT 600)
