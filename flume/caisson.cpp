@@ -117,6 +117,14 @@ Caisson::Caisson(const Grid& g, const Apertures& ap, const CaissonSpec& spec) : 
     }
   });
   if (panels_.empty()) throw std::invalid_argument("no face of the caisson touches open water or air");
+  // the overtopping line: x = the outline's largest x, from its top to the top of the grid
+  double x_back = poly[0][0], y_top = poly[0][1];
+  for (const auto& v : poly) x_back = std::max(x_back, v[0]), y_top = std::max(y_top, v[1]);
+  const int ib =
+      int(std::lower_bound(g.xf.begin(), g.xf.end(), x_back - 1e-9 * std::max(1.0, std::abs(x_back))) - g.xf.begin());
+  if (ib > 0 && ib < g.nx)
+    for (int j = 0; j < g.ny; ++j)
+      if (g.yc[j] > y_top) overtop_faces_.push_back(g.fx(ib, j));
 }
 
 void Caisson::pressures(const std::vector<double>& p, const std::vector<double>& rho, std::array<double, 2> gravity,

@@ -51,6 +51,9 @@ class Caisson {
   const std::array<double, 2>& cog() const { return cog_; }
   /// Cells inside the caisson.
   const std::vector<int>& cells() const { return cells_; }
+  /// The x-faces of the vertical line through the caisson's back (its largest x) above its top:
+  /// the water crossing them shoreward is the overtopping.
+  const std::vector<int>& overtopping_faces() const { return overtop_faces_; }
 
   /// Pressure at every panel (Pa) from the cell pressures and densities; `wall_accel` the
   /// caisson's acceleration (m/s^2; 0 for a fixed one), `gravity` (m/s^2).
@@ -71,6 +74,7 @@ class Caisson {
  private:
   std::vector<Panel> panels_;
   std::vector<int> cells_;
+  std::vector<int> overtop_faces_;
   std::array<double, 2> cog_{0, 0};
   CaissonSpec spec_;
 };

@@ -218,6 +218,12 @@ void Flume::advect_vof(double dt) {
   for (int i = 0; i < grid_.nx; ++i) in += phy[grid_.fy(i, 0)] - phy[grid_.fy(i, grid_.ny)];
   log_.inflow = in;
   inflow_total_ += in;
+  if (caisson_) {
+    double over = 0;
+    for (int k : caisson_->overtopping_faces()) over += phx[std::size_t(k)];
+    log_.overtopping = over;
+    overtopping_total_ += over;
+  }
   // The water the last step's volume sources add now: the sweeps' dilation term in those cells,
   // c dt (net outflow of u^n), with c = F > 1/2 at the start of the step (Weymouth & Yue). The
   // pressure solve leaves a divergence of its tolerance times |b| in the other cells, whose
@@ -590,11 +596,23 @@ void Flume::init_water() {
 void Flume::init_pressure() {
   const Grid& g = grid_;
   const double gy = -cfg_.gravity[1];
+  // Below a solid (the caisson over its porous mound) the column's water is the neighbouring
+  // column's: the pressure continues from the open cell beside it at the same height.
   for (int i = 0; i < g.nx; ++i) {
     double p = 0;
+    bool below_solid = false;
     for (int j = g.ny - 1; j >= 0; --j) {
       p += f_.rho_v[g.fy(i, j + 1)] * gy * g.dyv[j + 1];
-      f_.p[g.c(i, j)] = ap_.Vc[g.c(i, j)] > 0 ? p : 0.0;
+      if (ap_.Vc[g.c(i, j)] == 0) {
+        below_solid = true;
+        f_.p[g.c(i, j)] = 0.0;
+        continue;
+      }
+      if (below_solid && i > 0 && ap_.Vc[g.c(i - 1, j)] > 0) {
+        p = f_.p[g.c(i - 1, j)];
+        below_solid = false;
+      }
+      f_.p[g.c(i, j)] = p;
     }
   }
 }

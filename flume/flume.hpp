@@ -46,6 +46,7 @@ struct StepLog {
   double inflow = 0;              // water that entered through the sides in this step (m^2; out: -)
   double source = 0;              // water the volume sources added in this step (m^2; a moving caisson)
   double divergence = 0;          // with sources: the water the solve's residual divergence added elsewhere (m^2)
+  double overtopping = 0;         // with a caisson: water over its top past its back in this step (m^2; seaward -)
   int limit = 0;                  // index into limit_names(): the term that set dt
 };
 
@@ -81,6 +82,8 @@ class Flume {
     caisson_vel_ = velocity;
     caisson_acc_ = acceleration;
   }
+  /// Water that has crossed the caisson's top past its back since the start (m^2, shoreward +).
+  double overtopping_total() const { return overtopping_total_; }
   /// Water the volume sources (the moving caisson's walls) have added since the start (m^2).
   double source_total() const { return source_total_; }
   /// With sources: the water the pressure solve's residual divergence (its tolerance times the
@@ -159,7 +162,7 @@ class Flume {
   // the pressure equation, and the VOF's dilation term adds their water.
   std::vector<int> src_cell_;
   std::vector<double> src_rate_;
-  double source_total_ = 0, divergence_total_ = 0;
+  double source_total_ = 0, divergence_total_ = 0, overtopping_total_ = 0;
   std::vector<double> panel_wn_;
   void update_sources(double t_next);
   std::vector<double> au_, av_, b_, Ff_;

@@ -84,6 +84,7 @@ class Output {
                                            {"vof_clipped", {}, ColumnType::Real, "m^2"},
                                            {"inflow", {}, ColumnType::Real, "m^2"},
                                            {"source", {}, ColumnType::Real, "m^2"},
+                                           {"overtopping", {}, ColumnType::Real, "m^2"},
                                            {"limit", {}, ColumnType::Int, ""}});
     std::string names;
     for (std::size_t k = 0; k < fl.limit_names().size(); ++k)
@@ -127,7 +128,7 @@ class Output {
 
   void diagnostics(const Flume& fl) {
     const StepLog& s = fl.last();
-    const double row[11] = {s.dt,
+    const double row[12] = {s.dt,
                             s.volume,
                             s.max_courant,
                             double(s.poisson_iterations),
@@ -137,9 +138,11 @@ class Output {
                             s.vof_clipped,
                             s.inflow,
                             s.source,
+                            s.overtopping,
                             double(s.limit)};
     auto col = [&](int k) { return std::span<const double>(row + k, 1); };
-    diag_->append(s.t, {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8), col(9), col(10)});
+    diag_->append(s.t,
+                  {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8), col(9), col(10), col(11)});
     if (file_.maybe_flush()) write_xdmf(fl);
   }
 

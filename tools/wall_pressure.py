@@ -42,19 +42,27 @@ def sainflou(H, L, d, rho, sign=+1, n=2001):
     return y, p, force
 
 
-def goda_plain_wall(H, L, h, hc, rho):
-    """Goda's wave force on a plain vertical wall standing on the bed (d = h' = h, h_b = h):
-    p1 = alpha1 rho g H, p3 = alpha3 p1, p4 = p1 (1 - hc / eta*), P = (p1 + p3) h / 2 + (p1 + p4) hc* / 2."""
+def goda(H, L, h, d, hp, hc, hb, B, rho):
+    """Goda's design pressures (REFERENCES.md 3.1, beta = 0, lambda = 1): h depth in front of the
+    mound, d above the berm, hp (h') to the caisson's base, hc its crest above SWL, hb the depth
+    5 H_1/3 seaward, B its width. Returns p1, p3, p4, pu, the horizontal force P and the uplift U."""
     kh = 2 * np.pi * h / L
     a1 = 0.6 + 0.5 * (2 * kh / np.sinh(2 * kh)) ** 2
-    a2 = 0.0  # (h_b - d) = 0: no mound
-    a3 = 1 - 1.0 * (1 - 1 / np.cosh(kh))
+    a2 = min((hb - d) / (3 * hb) * (H / d) ** 2, 2 * d / H)
+    a3 = 1 - hp / h * (1 - 1 / np.cosh(kh))
     eta = 0.75 * 2 * H
     p1 = (a1 + a2) * rho * G * H
     p3 = a3 * p1
     p4 = p1 * (1 - hc / eta) if eta > hc else 0.0
     hcs = min(eta, hc)
-    return 0.5 * (p1 + p3) * h + 0.5 * (p1 + p4) * hcs, p1, p3
+    pu = a1 * a3 * rho * G * H
+    return p1, p3, p4, pu, 0.5 * (p1 + p3) * hp + 0.5 * (p1 + p4) * hcs, 0.5 * pu * B
+
+
+def goda_plain_wall(H, L, h, hc, rho):
+    """Goda's wave force on a plain vertical wall standing on the bed (d = h' = h_b = h)."""
+    p1, p3, _, _, P, _ = goda(H, L, h, h, h, hc, h, 0.0, rho)
+    return P, p1, p3
 
 
 def main():
