@@ -5,7 +5,7 @@ target_link_libraries(flume_schema PUBLIC cosim_shared)
 add_library(flume_core STATIC
   grid.cpp plic.cpp favor.cpp vof.cpp poisson.cpp
   advection.cpp viscosity.cpp gravity.cpp
-  flume.cpp probes.cpp boundary.cpp boundary_wall.cpp boundary_open.cpp boundary_wavemaker.cpp boundary_piston.cpp boundary_radiating.cpp damping.cpp porous.cpp caisson.cpp)
+  flume.cpp probes.cpp boundary.cpp boundary_wall.cpp boundary_open.cpp boundary_wavemaker.cpp boundary_piston.cpp boundary_radiating.cpp damping.cpp porous.cpp caisson.cpp wave_source.cpp)
 target_include_directories(flume_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/shared)
 target_link_libraries(flume_core PUBLIC Eigen3::Eigen flume_waves PRIVATE fmt::fmt cosim_flags)
 if(OpenMP_CXX_FOUND)

@@ -22,6 +22,9 @@
 #include "grid.hpp"
 
 namespace flume {
+namespace waves {
+class WaveTheory;
+}
 
 class Flume;
 
@@ -83,6 +86,8 @@ std::unique_ptr<Boundary> make_boundary(Side s, const Config& cfg, const Grid& g
 std::unique_ptr<Boundary> make_wall(SideFaces f, bool no_slip);            // boundary_wall.cpp
 std::unique_ptr<Boundary> make_open(SideFaces f);                          // boundary_open.cpp
 std::unique_ptr<Boundary> make_wavemaker(SideFaces f, const Config& cfg);  // boundary_wavemaker.cpp
+/// The wave theory of a [flume.wave] table (boundary_wavemaker.cpp; the internal source uses it too).
+std::unique_ptr<waves::WaveTheory> make_wave_theory(const WaveMakerSpec& w, double g);
 std::unique_ptr<Boundary> make_piston(SideFaces f, const Config& cfg);     // boundary_piston.cpp
 std::unique_ptr<Boundary> make_radiating(SideFaces f, const Config& cfg);  // boundary_radiating.cpp
 

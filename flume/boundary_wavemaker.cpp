@@ -377,6 +377,8 @@ class WaveMaker final : public Boundary {
 
 }  // namespace
 
+std::unique_ptr<waves::WaveTheory> make_wave_theory(const WaveMakerSpec& w, double g) { return make_theory(w, g); }
+
 std::unique_ptr<Boundary> make_wavemaker(SideFaces f, const Config& cfg) {
   if (!cfg.has_wave)
     throw cosim::InputError("a generating side needs a [flume.wave] table (theory, height, depth, period or file)");

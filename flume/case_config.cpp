@@ -273,11 +273,26 @@ Config config_from_case(const cosim::Case& c) {
                               "y = {:g} m (flume.bed): no water to measure; place it in open water",
                               bed, still));
   }
-  if (cfg.boundary[kLeft] == BoundaryKind::Generating || cfg.boundary[kLeft] == BoundaryKind::Piston) {
+  const bool wave_side = cfg.boundary[kLeft] == BoundaryKind::Generating || cfg.boundary[kLeft] == BoundaryKind::Piston;
+  const bool source = c.has("flume.wave") && c.has("flume.wave.source_x");
+  if (wave_side || source) {
     if (!c.has("flume.wave")) c.fail("flume.boundary.left", "a wave-making side needs a [flume.wave] table");
     WaveMakerSpec& w = cfg.wave;
     cfg.has_wave = true;
     w.theory = c.text("flume.wave.theory");
+    if (source) {
+      if (wave_side)
+        c.fail("flume.wave.source_x", "the wave is made by the left side already (flume.boundary.left = \"" +
+                                          c.text("flume.boundary.left") + "\"): make the left side a wall");
+      const std::string& th = w.theory;
+      if (th == "solitary" || th == "solitary-boussinesq" || th == "jonswap" || th == "bretschneider-mitsuyasu" ||
+          th == "series")
+        c.fail("flume.wave.source_x",
+               "an internal source makes periodic waves only (theory \"" + th + "\" is a generating side's)");
+      w.internal_source = true;
+      w.source_x = c.real("flume.wave.source_x");
+      if (!ex.holds(w.source_x)) c.fail("flume.wave.source_x", "the source is outside the domain, " + ex.text());
+    }
     const bool solitary = w.theory == "solitary" || w.theory == "solitary-boussinesq";
     const bool series = w.theory == "series", piston = cfg.boundary[kLeft] == BoundaryKind::Piston;
     const bool spectrum = w.theory == "jonswap" || w.theory == "bretschneider-mitsuyasu";
@@ -356,12 +371,13 @@ Config config_from_case(const cosim::Case& c) {
     if (cfg.boundary[kTop] != BoundaryKind::Open)
       c.fail("flume.boundary.top", "a generating side needs an open top: the water it pushes in displaces air");
     // the still level the wave is made on must be the water's at rest
-    const double bed = bed_height(cfg, cfg.grid.x.front().x0);
+    const double bed = bed_height(cfg, w.internal_source ? w.source_x : cfg.grid.x.front().x0);
     if (!cfg.water_init.has_level || std::abs(cfg.water_init.level - (bed + w.depth)) > 1e-9 * (1 + w.depth))
       c.fail("flume.wave.depth", "the still level bed + depth = " + std::to_string(bed + w.depth) +
                                      " m must be flume.initial.level (the water at rest)");
   } else if (c.has("flume.wave")) {
-    c.fail("flume.wave", "a [flume.wave] table needs flume.boundary.left = \"generating\" or \"piston\"");
+    c.fail("flume.wave",
+           "a [flume.wave] table needs flume.boundary.left = \"generating\" or \"piston\", or flume.wave.source_x");
   }
   for (std::size_t k = 0; k < c.count("flume.damping"); ++k) {
     const cosim::Case d = c.item("flume.damping", k);

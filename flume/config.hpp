@@ -51,6 +51,8 @@ struct WaveMakerSpec {
   double stroke = 0;                         // piston: full excursion S (m); 0: the stroke for `height` (Biesel)
   int modes = 20;                            // stream function: Fourier modes
   std::string absorption = "broadband";      // active absorption at a generating side: none, shallow-water, broadband
+  bool internal_source = false;              // made by an internal source line at source_x, not by a side
+  double source_x = 0;                       // m
   // Non-periodic input (theory solitary | solitary-boussinesq | jonswap | bretschneider-mitsuyasu | series):
   // a solitary wave needs height and depth only; a spectrum takes height = Hm0 (JONSWAP) or H1/3
   // (Bretschneider-Mitsuyasu) and period = Tp (JONSWAP) or T1/3; a series is a t,eta record at x = 0.

@@ -10,6 +10,7 @@
 
 #include "cosim/errors.hpp"
 #include "parallel.hpp"
+#include "wave_source.hpp"
 
 namespace flume {
 
@@ -73,6 +74,17 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
           "air that cannot happen (set flume.boundary.top = \"open\")",
           side_name(b->faces().side), b->kind()));
 
+  if (cfg_.has_wave && cfg_.wave.internal_source) {
+    if (!fixed_pressure)
+      throw cosim::InputError(
+          "flume.wave.source_x: an internal source puts water in and takes it out, which a closed domain cannot take "
+          "(set flume.boundary.top = \"open\")");
+    try {
+      wave_source_ = std::make_unique<WaveSource>(grid_, ap_, cfg_);
+    } catch (const std::invalid_argument& e) {
+      throw cosim::InputError(e.what());
+    }
+  }
   if (caisson_ && cfg_.caisson.motion != "fixed" && !fixed_pressure)
     throw cosim::InputError(
         "flume.caisson: a moving caisson displaces water and air, which a closed domain of incompressible fluids "
@@ -256,9 +268,12 @@ void Flume::advect_vof(double dt) {
 // The caisson's walls as volume sources for the step ending at t_next: a panel whose wall moves
 // into the fluid at w . n puts w . n L (m^2/s) into the cell beside it (the net-flux mechanism;
 // a later internal wave source adds its cells here).
+std::string Flume::wave_source_text() const { return wave_source_ ? wave_source_->describe() : std::string(); }
+
 void Flume::update_sources(double t_next) {
   src_cell_.clear();
   src_rate_.clear();
+  if (wave_source_) wave_source_->add(t_next, src_cell_, src_rate_);
   if (!caisson_ || cfg_.caisson.motion == "fixed") return;
   if (cfg_.caisson.motion != "coupled") caisson_vel_ = caisson_->velocity(t_next);
   caisson_->normal_velocity(caisson_vel_, panel_wn_);

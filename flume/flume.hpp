@@ -72,6 +72,8 @@ class Flume {
   const Config& config() const { return cfg_; }
   /// The porous zones; nullptr when the case has none (then no porous code runs).
   const Porous* porous() const { return porous_.get(); }
+  /// The internal wave source's start-up line; empty without one.
+  std::string wave_source_text() const;
   /// The caisson; nullptr when the case has none.
   const Caisson* caisson() const { return caisson_.get(); }
   /// Pressure on the caisson's panels now (Pa, gauge), and their force (Fx, Fy, M about the CoG).
@@ -157,6 +159,7 @@ class Flume {
   Stencil A_;
   std::unique_ptr<Porous> porous_;
   std::unique_ptr<Caisson> caisson_;
+  std::unique_ptr<class WaveSource> wave_source_;
   std::array<double, 3> caisson_vel_{0, 0, 0}, caisson_acc_{0, 0, 0};
   // Volume sources of this step (m^2/s into the cell; the net-flux mechanism): b += rate / dt in
   // the pressure equation, and the VOF's dilation term adds their water.

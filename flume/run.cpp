@@ -252,6 +252,7 @@ int run_case(const cosim::RunOptions& o) {
                   fl.water_volume(), lims, thread_count(), cfg.numerics.poisson_solver));
   for (int k = 0; k < 4; ++k)
     if (fl.side(Side(k)).has_net_flux()) log(fl.side(Side(k)).describe());
+  if (!fl.wave_source_text().empty()) log(fl.wave_source_text());
 
   std::vector<double> probe_x;
   for (std::size_t k = 0; k < c.count("flume.probe"); ++k) probe_x.push_back(c.item("flume.probe", k).real("x"));

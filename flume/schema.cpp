@@ -102,6 +102,12 @@ void declare_flume_keys(Schema& s) {
            "Active absorption at a generating side: the surface in its first column against the target drives a "
            "velocity correction, so that reflected waves leave. broadband: a filter fitted over kh 0.5-2 (reflection "
            "<= 4.6 %); shallow-water: sqrt(g/h) (6.6 % at kh = 1); none.");
+  s.real("flume.wave.source_x", std::nullopt, "m", Range::any(),
+         "Make the wave with an internal source line at this x (CADMAS-SURF's way: the cells from the bed to the "
+         "still level put in and take out twice the theory's flux) instead of a generating side; the left side is "
+         "then a wall and a damping zone behind the source (x1 < x0) absorbs the wave running to it. Periodic "
+         "theories only.")
+      .optional();
   s.real("flume.wave.stroke", std::nullopt, "m", Range::positive(),
          "Piston: full excursion S of the paddle, X(t) = (S/2) sin(2 pi t / T); left out: the stroke that gives "
          "flume.wave.height far from the paddle by Biesel's linear transfer function.")

@@ -116,3 +116,11 @@ set_tests_properties(flume_wall_pressure PROPERTIES LABELS quick TIMEOUT 300)
 add_test(NAME flume_forced_oscillation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_forced_oscillation.sh
          ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/forced_oscillation)
 set_tests_properties(flume_forced_oscillation PROPERTIES LABELS quick TIMEOUT 600)
+# Benchmark (not a timed test): the porous zones' and the panels' cost per cell-update, ctest -L bench -V.
+add_test(NAME flume_bench_porous COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_porous.sh ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bench_porous)
+set_tests_properties(flume_bench_porous PROPERTIES LABELS bench TIMEOUT 1800)
+# Waves from an internal source line: the incident height, reflection, the budget, no drift.
+add_test(NAME flume_wave_source COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wave_source.sh ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wave_source)
+set_tests_properties(flume_wave_source PROPERTIES LABELS quick TIMEOUT 300)
