@@ -1,9 +1,9 @@
 #!/bin/sh
 # Cost of the porous zones and the caisson's panels (a table, not a timed test; ctest -L bench -V):
-# the same scene with the porous zone and with it solid (or absent), us per cell-update (CPU) as
-# the flume reports it, and the steps. Scenes: the Lin (1998) porous dam break (the block porous /
-# no block) and the paper's scene with waves to 20 s (the mound porous / solid; its caisson's 80
-# panels written every step in both).
+# the paper's scene with waves to 20 s with its mound porous and solid (the caisson's 80 panels
+# written every step in both), us per cell-update (CPU) as the flume reports it, and the steps; the
+# Lin (1998) porous dam break beside it (without its block the dam break is another flow, a
+# splash of 10x the steps: no pair).
 # usage: bench_porous.sh BIN_DIR SOURCE_DIR [WORK_DIR]
 set -e
 bin=$1 src=$2 work=${3:-/tmp/bench_porous}
@@ -12,7 +12,6 @@ mkdir -p "$work"
 sed -e 's/^\[\[flume.porous\]\].*/[[flume.obstacle]]/' -e '/^porosity = \|^diameter = \|^inertia = \|^law = \|^alpha = \|^beta = /d' \
   "$src/cases/takayama2004.toml" > "$work/takayama2004.toml"
 sed -e "s|base = \"takayama2004.toml\"|base = \"$work/takayama2004.toml\"|" "$src/cases/takayama2004_waves.toml" > "$work/waves_solid.toml"
-sed -e '/^\[\[flume.porous\]\]/,/^inertia/d' "$src/cases/verification/porous_dambreak_lin1998.toml" > "$work/dambreak_noblock.toml"
 run() {  # name case-file extra-args...
   name=$1; case=$2; shift 2
   line=$("$bin/flume" run "$case" --out "$work/$name.h5" "$@" 2>&1 | grep 'steps, wall')
@@ -24,6 +23,5 @@ run() {  # name case-file extra-args...
 echo "| scene | steps | CPU s | us/cell-update (CPU) | load avg |"
 echo "|---|---|---|---|---|"
 run dambreak_porous "$src/cases/verification/porous_dambreak_lin1998.toml"
-run dambreak_no_block "$work/dambreak_noblock.toml"
 run waves_porous_mound "$src/cases/takayama2004_waves.toml" --set run.end_time=20
 run waves_solid_mound "$work/waves_solid.toml" --set run.end_time=20
