@@ -40,7 +40,8 @@ bool Endpoint::keep_waiting() {
   return s != RunState::Failed && s != RunState::Finished;
 }
 
-void Endpoint::publish_panels(std::span<const double> panels, double proposed_dt) {
+void Endpoint::publish_panels(std::span<const double> panels, double proposed_dt,
+                              std::span<const double> initial_pressure) {
   require(Step::Attached, "publish_panels");
   if (side_ != Side::Flume) throw cosim::RunError("coupling: only the flume publishes panels");
   if (panels.size() % 5 != 0) throw cosim::RunError("coupling: panels must be rows of 5 values");
@@ -48,8 +49,14 @@ void Endpoint::publish_panels(std::span<const double> panels, double proposed_dt
   if (n > seg_.capacity())
     throw cosim::RunError(
         fmt::format("coupling: {} panels, but the segment holds {} (coupling.max_panels)", n, seg_.capacity()));
+  if (!initial_pressure.empty() && initial_pressure.size() != n)
+    throw cosim::RunError(fmt::format("coupling: {} initial pressures for {} panels", initial_pressure.size(), n));
   std::copy(panels.begin(), panels.end(), seg_.panels().begin());
   Header& h = seg_.header();
+  if (!initial_pressure.empty()) {
+    std::copy(initial_pressure.begin(), initial_pressure.end(), seg_.pressure(h.pressure_read.load()).begin());
+    std::copy(initial_pressure.begin(), initial_pressure.end(), seg_.pressure(1 - h.pressure_read.load()).begin());
+  }
   h.panel_hash = panel_hash(panels);
   me_->proposed_dt = proposed_dt;
   h.panel_count.store(static_cast<std::uint32_t>(n), std::memory_order_release);
@@ -72,9 +79,35 @@ std::span<const double> Endpoint::wait_panels() {
     throw cosim::RunError("coupling: the run stopped before the flume published its panels");
   panel_count_ = seg_.panel_count();
   auto p = seg_.panels().first(std::size_t(panel_count_) * 5);
-  if (panel_hash(p) != seg_.header().panel_hash) throw cosim::RunError("coupling: panel geometry hash mismatch");
+  if (panel_hash(p) != seg_.header().panel_hash)
+    throw cosim::RunError("coupling: the panels in the segment do not match the hash the flume published");
   step_ = Step::Ready;
   return p;
+}
+
+std::string Endpoint::handshake(std::span<const double> own, const Settings& mine) const {
+  if (step_ == Step::Attached) throw cosim::RunError("coupling: handshake called before the panels were exchanged");
+  const Header& h = seg_.header();
+  const char* me = side_name(side_);
+  static const char* modes[] = {"two-way", "one-way"};
+  static const char* schemes[] = {"parallel", "serial"};
+  auto name = [](const char* const* names, std::uint32_t k) { return k < 2 ? names[k] : "?"; };
+  std::string out;
+  auto add = [&](const std::string& m) { out += (out.empty() ? "" : "; ") + m; };
+  if (h.version != kProtocolVersion)
+    add(fmt::format("protocol version: segment {}, {} {}", h.version, me, kProtocolVersion));
+  const std::size_t n = own.size() / 5;
+  const std::uint64_t hash = panel_hash(own);
+  if (n != panel_count_ || hash != h.panel_hash)
+    add(fmt::format("panels: the flume has {} (geometry hash {:016x}), the {} {} (hash {:016x})", panel_count_,
+                    h.panel_hash, me, n, hash));
+  if (h.max_window != mine.max_window)
+    add(fmt::format("coupling.max_window: coupler {:.9g} s, {} {:.9g} s", h.max_window, me, mine.max_window));
+  if (h.mode != mine.mode)
+    add(fmt::format("coupling.mode: coupler {}, {} {}", name(modes, h.mode), me, name(modes, mine.mode)));
+  if (h.scheme != mine.scheme)
+    add(fmt::format("coupling.scheme: coupler {}, {} {}", name(schemes, h.scheme), me, name(schemes, mine.scheme)));
+  return out;
 }
 
 std::optional<Endpoint::Window> Endpoint::next_window() {

@@ -19,10 +19,20 @@ class Endpoint {
   Endpoint(const std::string& segment_name, Side side, double timeout_s = 120.0);
   ~Endpoint();
 
-  /// Flume: the panels (n x 5: x, y, nx, ny, length) and its first stable step proposal.
-  void publish_panels(std::span<const double> panels, double proposed_dt);
+  /// Flume: the panels (n x 5: x, y, nx, ny, length), its first stable step proposal and the
+  /// panel pressures at the start (what the DEM's first window gets in the parallel scheme).
+  void publish_panels(std::span<const double> panels, double proposed_dt,
+                      std::span<const double> initial_pressure = {});
   /// DEM: wait until the flume has published its panels; returns them (n x 5).
   std::span<const double> wait_panels();
+  /// The handshake (after publish_panels / wait_panels): this side's own panels (computed from its
+  /// reading of the case) and coupling settings against the flume's published panels and the
+  /// coordinator's settings. Empty when they agree; else one message naming both sides' values.
+  struct Settings {
+    double max_window;
+    std::uint32_t mode, scheme;  // as in the Header
+  };
+  std::string handshake(std::span<const double> own_panels, const Settings& own) const;
 
   struct Window {
     double t0, t1;

@@ -1,53 +1,159 @@
-// `coupler run CASE --out RUN/`.
+// `coupler run CASE --out RUN/`: one coupled run (DESIGN.md sections 1, 2 and 4).
 //
-// The coupling windows (DESIGN.md section 2) are not built yet. Until they are, a run starts the
-// parts of the case that exist, the flume (caisson held fixed) and the DEM (no fluid forces), as
-// two supervised processes side by side on the two cores, and says so; run.h5 links their files.
+// The coupler creates the run's shared-memory segment, writes the [coupling] settings into its
+// header, starts `flume run --attach` and `dem run --attach` from its own bin/ folder and drives
+// the windows (Coordinator, scheme.hpp) until run.end_time: each window's size, sub-steps and the
+// seconds each side spent in it go to RUN/coupling.h5 (/windows). When a side reports an error,
+// dies or stops beating its heartbeat, the other is stopped (it flushes its file and exits), the
+// segment is removed and the coupler exits 1 naming the side. RUN/run.h5 links the three files.
 #include "run.hpp"
 
 #include <fmt/format.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
+#include "case_settings.hpp"
 #include "cosim/case.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
+#include "scheme.hpp"
 #include "segment.hpp"
 #include "supervisor.hpp"
 
-#include <sys/wait.h>
-
 namespace coupler {
+
+namespace {
+
+/// How long the solvers may take to build their models before the first window (s).
+constexpr double kStartupSeconds = 600.0;
+
+/// RUN/coupling.h5: /windows, one row per window (DESIGN.md section 4).
+class WindowLog {
+ public:
+  WindowLog(const std::string& path, const cosim::Case& c)
+      : file_(path, c.text_after_overrides(), c.real("output.flush_interval")) {
+    using cosim::h5::ColumnType;
+    rows_ = &file_.series("/windows", {{"dt", {}, ColumnType::Real, "s"},
+                                       {"substeps", {}, ColumnType::Int, ""},
+                                       {"iterations", {}, ColumnType::Int, ""},
+                                       {"residual", {}, ColumnType::Real, "m/s"},
+                                       {"flume_seconds", {}, ColumnType::Real, "s"},
+                                       {"dem_seconds", {}, ColumnType::Real, "s"},
+                                       {"exchange_seconds", {}, ColumnType::Real, "s"}});
+  }
+  void add(const WindowReport& r) {
+    const double row[7] = {r.dt,          double(r.substeps), double(r.iterations), r.residual, r.flume_seconds,
+                           r.dem_seconds, r.exchange_seconds};
+    auto col = [&](int k) { return std::span<const double>(row + k, 1); };
+    rows_->append(r.t_end, {col(0), col(1), col(2), col(3), col(4), col(5), col(6)});
+    file_.maybe_flush();
+    ++windows, flume_s += r.flume_seconds, dem_s += r.dem_seconds, exchange_s += r.exchange_seconds;
+  }
+  void summary(const std::string& name, double v) {
+    file_.ensure_group("/windows");
+    file_.attribute("/windows", name, v);
+  }
+  void flush() { file_.flush(); }
+  long windows = 0;
+  double flume_s = 0, dem_s = 0, exchange_s = 0;
+
+ private:
+  cosim::h5::File file_;
+  cosim::h5::Series* rows_ = nullptr;
+};
+
+}  // namespace
 
 int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
+  if (!c.has("flume")) c.fail("flume", "a coupled run needs a [flume] section (and a [dem] one)");
+  if (!c.has("dem")) c.fail("dem", "a coupled run needs a [dem] section (and a [flume] one)");
+  if (!c.has("flume.caisson"))
+    c.fail("flume.caisson", "a coupled run exchanges the caisson's panels: the case has no [flume.caisson]");
+  const Endpoint::Settings settings = settings_from_case(c);
+  const double t_end = c.real("run.end_time"), heartbeat = c.real("coupling.heartbeat_timeout");
   const std::filesystem::path run_dir = o.out;
   std::filesystem::create_directories(run_dir);
   {
     std::ofstream keep(run_dir / "case.toml");
     keep << c.text_after_overrides();
   }
-  const bool has_flume = c.has("flume"), has_dem = c.has("dem");
-  if (!has_flume && !has_dem) c.fail("run", "the case has neither a [flume] nor a [dem] section: nothing to run");
-  cosim::log_line("coupler", o.quiet,
-                  "coupling windows are not built yet: running the flume (caisson fixed) and the DEM (no fluid "
-                  "forces) side by side, uncoupled");
+  auto log = [&](const std::string& m) { cosim::log_line("coupler", o.quiet, m); };
 
   remove_stale_segments();  // left in /dev/shm by runs that were killed outright
+  Segment seg = Segment::create(unique_segment_name(), static_cast<std::uint32_t>(c.integer("coupling.max_panels")));
+  Header& h = seg.header();
+  h.max_window = settings.max_window;
+  h.mode = settings.mode;
+  h.scheme = settings.scheme;
   const std::string bin = own_bin_dir();
   setenv("COSIM_PROGRESS", "plain", 1);  // two solvers, one terminal: plain log lines from each
   auto args_for = [&](const std::string& out) {
-    std::vector<std::string> a{"run", o.case_file, "--out", out};
+    std::vector<std::string> a{"run", o.case_file, "--attach", seg.name(), "--out", out};
     for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});
     if (o.quiet) a.push_back("--quiet");
     return a;
   };
   std::vector<Child> children;
-  if (has_flume) children.push_back(spawn("flume", bin + "/flume", args_for((run_dir / "flume.h5").string())));
-  if (has_dem) children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string())));
-  int failed = supervise(children);
+  children.push_back(spawn("flume", bin + "/flume", args_for((run_dir / "flume.h5").string())));
+  children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string())));
+  log(fmt::format("segment {}; {} scheme, {}, windows up to {:g} s, heartbeat timeout {:g} s", seg.name(),
+                  c.text("coupling.scheme"), c.text("coupling.mode"), settings.max_window, heartbeat));
+
+  // A side is alive while its process has not ended; an ended one is reaped here at once.
+  auto alive = [&](Side s) {
+    Child& ch = children[static_cast<std::size_t>(s)];
+    if (!ch.running) return false;
+    int status = 0;
+    const pid_t r = waitpid(ch.pid, &status, WNOHANG);
+    if (r == 0) return true;
+    ch.running = false;
+    ch.status = r == ch.pid ? status : 0x100;
+    return false;
+  };
+  Coordinator coord(seg, settings.scheme == 1 ? Scheme::Serial : Scheme::Parallel, settings.max_window, heartbeat,
+                    alive);
+  std::optional<WindowLog> record(std::in_place, (run_dir / "coupling.h5").string(), c);
+  WindowLog& windows = *record;
+  std::optional<PartnerFailed> failure;
+  int signal = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  cosim::Progress progress("coupler", t_end, o.quiet);
+  try {
+    coord.wait_ready(kStartupSeconds);
+    log(fmt::format("both sides ready: {} panels; running to {:g} s", seg.panel_count(), t_end));
+    double t = 0;
+    const double eps = 1e-9 * std::max(1.0, t_end);
+    while (t < t_end - eps) {
+      const WindowReport r = coord.run_window(t, t_end);
+      windows.add(r);
+      t = r.t_end;
+      progress.update(t, fmt::format("window {:.3g} s, {} sub-steps", r.dt, r.substeps));
+    }
+    coord.finish();
+  } catch (const PartnerFailed& e) {
+    coord.abort();
+    failure = e;
+  } catch (const cosim::Interrupted& e) {
+    coord.abort();
+    signal = e.signal;
+  } catch (...) {
+    coord.abort();
+    supervise(children);
+    throw;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  windows.summary("wall_seconds", wall);
+  windows.flush();
+  const long n_windows = windows.windows;
+  const double flume_s = windows.flume_s, dem_s = windows.dem_s, exchange_s = windows.exchange_s;
+  record.reset();       // coupling.h5 closed: run.h5 links it
+  supervise(children);  // both sides flush their files and end (a stopped side exits non-zero)
 
   std::vector<std::pair<std::string, std::pair<std::string, std::string>>> links;
   auto link_if = [&](const std::string& file, const std::string& name, const std::string& object) {
@@ -60,21 +166,27 @@ int run_case(const cosim::RunOptions& o) {
   };
   link_if("flume.h5", "flume", "/");
   link_if("dem.h5", "dem", "/");
+  link_if("coupling.h5", "coupling", "/");
   link_if("flume.h5", "interface", "/interface");
   link_if("dem.h5", "caisson", "/caisson");
+  link_if("coupling.h5", "windows", "/windows");
   cosim::h5::write_links((run_dir / "run.h5").string(), c.text_after_overrides(), links);
 
-  if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
-  if (failed >= 0 && WIFEXITED(children[static_cast<std::size_t>(failed)].status) &&
-      WEXITSTATUS(children[static_cast<std::size_t>(failed)].status) == cosim::kExitBadInput)
-    throw cosim::InputError(fmt::format("{} refused the case (see its message above); the other side was stopped",
-                                        children[static_cast<std::size_t>(failed)].name));
-  if (failed >= 0)
-    throw cosim::RunError(fmt::format("{} failed ({}); the other side was stopped; files in {} keep what was written",
-                                      children[static_cast<std::size_t>(failed)].name,
-                                      describe_status(children[static_cast<std::size_t>(failed)].status),
-                                      run_dir.string()));
-  cosim::log_line("coupler", o.quiet, fmt::format("done: {}", (run_dir / "run.h5").string()));
+  if (signal == 0) signal = cosim::interrupt_signal();
+  if (signal) throw cosim::Interrupted{signal};
+  if (failure)
+    throw cosim::RunError(fmt::format("{} failed: {}; the other side was stopped; files in {} keep what was written",
+                                      side_name(failure->side), failure->message, run_dir.string()));
+  for (const Child& ch : children)
+    if (!succeeded(ch.status))
+      throw cosim::RunError(fmt::format("{} ended with {} after the last window; files in {}", ch.name,
+                                        describe_status(ch.status), run_dir.string()));
+  progress.finish(t_end);
+  log(
+      fmt::format("{} windows in {:.3f} s wall: flume {:.3f} s, dem {:.3f} s, exchange {:.3f} s ({:.1f} us a "
+                  "window, {:.2f} % of the wall time); done: {}",
+                  n_windows, wall, flume_s, dem_s, exchange_s, n_windows ? 1e6 * exchange_s / double(n_windows) : 0.0,
+                  wall > 0 ? 100 * exchange_s / wall : 0.0, (run_dir / "run.h5").string()));
   return cosim::kExitOk;
 }
 

@@ -103,7 +103,7 @@ WindowReport Coordinator::run_window(double t0, double t_end) {
   }
   WindowReport r;
   r.t_end = h.window_end;
-  r.dt = dt;
+  r.dt = h.window_end - h.window_start;  // what both sides stepped over (and a replay steps again)
   r.substeps = dem.substeps;
   r.flume_seconds = flume.window_seconds;
   r.dem_seconds = dem.window_seconds;

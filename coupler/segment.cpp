@@ -6,6 +6,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <new>
@@ -20,7 +21,7 @@ namespace coupler {
 namespace {
 constexpr std::size_t kHeaderBytes = (sizeof(Header) + 63) / 64 * 64;
 std::size_t doubles_for(std::uint32_t capacity) {
-  return std::size_t(capacity) * 5 + 2 * std::size_t(capacity) + 4 * std::size_t(capacity) + 6;
+  return std::size_t(capacity) * 5 + 2 * std::size_t(capacity) + 4 * std::size_t(capacity) + 2 * kCaissonValues;
 }
 }  // namespace
 
@@ -60,10 +61,12 @@ int remove_stale_segments() {
 }
 
 std::uint64_t panel_hash(std::span<const double> panels) {
-  // FNV-1a over the bytes: equal geometry on both sides gives equal hashes.
+  // FNV-1a over the bytes of the values in units of 1e-9 (little-endian 64-bit integers).
   std::uint64_t h = 1469598103934665603ULL;
-  const auto* p = reinterpret_cast<const unsigned char*>(panels.data());
-  for (std::size_t i = 0; i < panels.size_bytes(); ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  for (double v : panels) {
+    const auto q = static_cast<std::uint64_t>(std::llround(v * 1e9));
+    for (int b = 0; b < 8; ++b) h = (h ^ ((q >> (8 * b)) & 0xffu)) * 1099511628211ULL;
+  }
   return h;
 }
 
@@ -155,7 +158,7 @@ std::span<double> Segment::velocity(std::uint32_t b) {
   return {data_ + std::size_t(capacity()) * (7 + 2 * checked_buffer(b)), std::size_t(capacity()) * 2};
 }
 std::span<double> Segment::caisson(std::uint32_t b) {
-  return {data_ + std::size_t(capacity()) * 11 + 3 * checked_buffer(b), 3};
+  return {data_ + std::size_t(capacity()) * 11 + kCaissonValues * checked_buffer(b), kCaissonValues};
 }
 
 }  // namespace coupler

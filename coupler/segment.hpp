@@ -5,7 +5,9 @@
 //   panels      capacity x 5   x, y, nx, ny, length of each wet-surface panel (written by the flume)
 //   pressure    2 x capacity   Pa, gauge, double buffer: the flume writes one, the DEM reads the other
 //   velocity    2 x capacity x 2  u, v (m/s) of each panel, double buffer: the DEM writes, the flume reads
-//   caisson     2 x 3          x, y, theta of the caisson, beside the velocity buffer of the same index
+//   caisson     2 x 9          the caisson's rigid state beside the velocity buffer of the same index:
+//                              x, y, theta (m, m, rad: its centre of gravity now, rotation since the
+//                              start), u, v, omega (m/s, rad/s), du/dt, dv/dt, domega/dt over the window
 // The coordinator swaps buffer indices between windows; nothing is copied.
 //
 // Synchronisation: per side, a `go` semaphore (the window is open) and a `done` semaphore (the
@@ -28,7 +30,9 @@
 namespace coupler {
 
 inline constexpr std::uint64_t kMagic = 0x47455350494d534fULL;  // "OSMIPSEG": cosim segment
-inline constexpr std::uint32_t kProtocolVersion = 1;
+inline constexpr std::uint32_t kProtocolVersion = 2;
+/// Values in a caisson buffer (see the layout above).
+inline constexpr std::size_t kCaissonValues = 9;
 
 enum class Side : int { Flume = 0, Dem = 1 };
 inline const char* side_name(Side s) { return s == Side::Flume ? "flume" : "dem"; }
@@ -65,6 +69,11 @@ struct Header {
   std::atomic<std::uint32_t> state{static_cast<std::uint32_t>(RunState::Created)};
   std::atomic<std::uint32_t> panel_count{0};
   std::uint64_t panel_hash = 0;
+  // The run's coupling settings, written by the coordinator before the solvers start; each solver
+  // checks them against its own reading of the case (the handshake).
+  double max_window = 0;                        // coupling.max_window (s)
+  std::uint32_t mode = 0;                       // 0 two-way, 1 one-way
+  std::uint32_t scheme = 0;                     // 0 parallel, 1 serial
   double window_start = 0, window_end = 0;      // s: the open window [start, end]
   std::atomic<std::uint64_t> window_seq{0};     // 1, 2, ...: the window being worked on
   std::atomic<std::uint32_t> pressure_read{0};  // buffer the DEM reads (the flume writes the other)
@@ -78,7 +87,9 @@ std::size_t segment_size(std::uint32_t capacity);
 std::string unique_segment_name();
 /// Remove segments "cosim-<pid>-*" whose creating process is gone (left by a killed run).
 int remove_stale_segments();
-/// Hash of panel geometry, so both sides can check they speak of the same panels.
+/// Hash of panel geometry (rows x, y, nx, ny, length), every value rounded to 1e-9 (m, or of the
+/// unit normal) first: each side hashes the panels it computed from its own reading of the case,
+/// and equal geometry gives equal hashes whatever the last bits of the arithmetic.
 std::uint64_t panel_hash(std::span<const double> panels);
 std::int64_t monotonic_ns();
 
@@ -102,7 +113,7 @@ class Segment {
   std::span<double> panels();                        // capacity x 5
   std::span<double> pressure(std::uint32_t buffer);  // capacity
   std::span<double> velocity(std::uint32_t buffer);  // capacity x 2
-  std::span<double> caisson(std::uint32_t buffer);   // 3
+  std::span<double> caisson(std::uint32_t buffer);   // kCaissonValues
 
  private:
   Segment() = default;

@@ -13,7 +13,7 @@ endif()
 
 # The case file -> Scene mapping and the run (case loader, HDF5 output).
 add_library(dem_run STATIC case_scene.cpp run.cpp replay.cpp)
-target_link_libraries(dem_run PUBLIC dem_core cosim_schema cosim_shared PRIVATE fmt::fmt cosim_flags)
+target_link_libraries(dem_run PUBLIC dem_core coupler_transport cosim_schema cosim_shared PRIVATE fmt::fmt cosim_flags)
 
 add_executable(dem main.cpp)
 target_link_libraries(dem PRIVATE dem_run cosim_schema cosim_shared CLI11::CLI11 cosim_flags)

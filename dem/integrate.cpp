@@ -37,9 +37,10 @@ void integrate_bodies(Particles& p, Bodies& b, double dt) {
       Fx += p.fx[m], Fy += p.fy[m];
       T += p.torque[m] + (p.x[m] - b.x[k]) * p.fy[m] - (p.y[m] - b.y[k]) * p.fx[m];
     }
-    b.vx[k] += dt * Fx / b.mass[k];
-    b.vy[k] += dt * Fy / b.mass[k];
-    if (!b.lock_rotation[k]) b.omega[k] += dt * T / b.inertia[k];
+    const bool added = k < b.added_mx.size();
+    b.vx[k] += dt * Fx / (b.mass[k] + (added ? b.added_mx[k] : 0.0));
+    b.vy[k] += dt * Fy / (b.mass[k] + (added ? b.added_my[k] : 0.0));
+    if (!b.lock_rotation[k]) b.omega[k] += dt * T / (b.inertia[k] + (added ? b.added_inertia[k] : 0.0));
     b.x[k] += dt * b.vx[k];
     b.y[k] += dt * b.vy[k];
     b.theta[k] += dt * b.omega[k];

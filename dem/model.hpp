@@ -75,6 +75,9 @@ struct Bodies {
   std::vector<std::uint8_t> lock_rotation;
   std::vector<ForceHistory> forcing;          // external force (fluid or prescribed)
   std::vector<double> ext_fx, ext_fy, ext_m;  // the external force of the last step (output)
+  // Added mass of a coupled body (kg, kg, kg m^2 per thickness; empty or 0: none): inertia only,
+  // no weight; the coupling adds the matching force (panels.hpp, PanelLoad::added).
+  std::vector<double> added_mx, added_my, added_inertia;
   std::vector<std::string> name;
   std::vector<int> first_member, member_count;              // members are discs [first, first + count)
   std::vector<double> member_dx, member_dy, member_dtheta;  // per disc (size = particles), body frame

@@ -94,7 +94,8 @@ void add_panel_forcing(const PanelLoad& L, Bodies& b, double thickness) {
   double Fx, Fy, M;
   panel_force(L, b, thickness, Fx, Fy, M);
   const auto k = std::size_t(L.body);
-  b.fx[k] += Fx, b.fy[k] += Fy, b.torque[k] += M;
+  b.fx[k] += Fx + L.added[0] * L.lagged_accel[0], b.fy[k] += Fy + L.added[1] * L.lagged_accel[1];
+  b.torque[k] += M + L.added[2] * L.lagged_accel[2];
   b.ext_fx[k] += Fx, b.ext_fy[k] += Fy, b.ext_m[k] += M;
 }
 

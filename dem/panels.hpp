@@ -8,6 +8,7 @@
 // sums as the coupled DEM did). Units: N, N m per thickness. Stability: none of its own (a
 // force; the added-mass ratio of a coupled run is the coupler's concern).
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct PanelLoad {
   int body = -1;  // -1: no panel forcing
   std::vector<double> dx, dy, nx, ny, length;
   std::vector<double> pressure;  // Pa (gauge), one per panel; set before each step
+  // The coupling's added-mass stabilisation: the body's added mass m_a (x, y, rotation; also in
+  // Bodies::added_*) times the acceleration the flume's pressures reflect, a force beside them:
+  // (m + m_a) a = F + m_a a_lagged, consistent (a = a_lagged) when the motion is smooth.
+  std::array<double, 3> added{0, 0, 0}, lagged_accel{0, 0, 0};
 
   bool active() const { return body >= 0; }
   std::size_t size() const { return length.size(); }

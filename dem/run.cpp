@@ -16,6 +16,7 @@
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
+#include "coupler/case_settings.hpp"
 #include "replay.hpp"
 #include "simulation.hpp"
 #include "stability.hpp"
@@ -318,10 +319,102 @@ void check_panels(const CaseScene& cs, const InterfaceRecord& rec) {
                     rec.file, cs.panels_from, cs.panel_cell, diff));
 }
 
+/// The DEM's side of a coupled run (DESIGN.md section 2): check its own caisson panels against
+/// the flume's (the handshake), then, window by window, hold the pressures it gets over
+/// ceil(window / dem.dt) equal sub-steps that end at the window's end exactly, and hand back the
+/// caisson's rigid state: each panel's velocity, x, y, theta, u, v, omega and the window's mean
+/// acceleration. `after_step(k, dt, last)` is the run's per-step work (rows, checks).
+template <class AfterStep>
+void run_windows(const std::string& segment, const cosim::Case& c, const CaseScene& cs, Simulation& sim,
+                 AfterStep&& after_step, bool quiet) {
+  const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
+  coupler::Endpoint ep(segment, coupler::Side::Dem, 600.0);
+  const double dem_dt = sim.dt(), end = c.real("run.end_time"), tol = 1e-9 * std::max(1.0, end);
+  const auto k = std::size_t(cs.caisson);
+  const double theta0 = sim.bodies().theta[k];
+  std::vector<double> own;
+  for (const Panel& q : cs.panels) own.insert(own.end(), {q.x, q.y, q.nx, q.ny, q.length});
+  long step = 0;
+  try {
+    const auto theirs = ep.wait_panels();
+    if (std::string m = ep.handshake(own, settings); !m.empty()) {
+      std::vector<Panel> flume;
+      for (std::size_t i = 0; i + 4 < theirs.size(); i += 5)
+        flume.push_back({theirs[i], theirs[i + 1], theirs[i + 2], theirs[i + 3], theirs[i + 4]});
+      const std::string diff = panel_mismatch(cs.panels, flume, cs.panel_cell);
+      throw cosim::RunError("coupling handshake: " + m + (diff.empty() ? "" : " (" + diff + ")") +
+                            "; the DEM's panels come from " + cs.panels_from);
+    }
+    cosim::log_line(kProgram, quiet,
+                    fmt::format("coupled through {}: {} panels agree with the flume's; sub-steps of at most dem.dt "
+                                "{:.4g} s",
+                                segment, cs.panels.size(), dem_dt));
+    PanelLoad& load = sim.panel_load();
+    const std::vector<double>& am = c.reals("coupling.added_mass");
+    if (am.size() != 3) c.fail("coupling.added_mass", "three values: x, y (kg), rotation (kg m^2)");
+    Bodies& bw = sim.scene().bodies;
+    if (settings.mode == 0) {  // one-way: the flume's caisson stands still, its pressures hold no added mass
+      bw.added_mx.assign(bw.size(), 0.0), bw.added_my.assign(bw.size(), 0.0), bw.added_inertia.assign(bw.size(), 0.0);
+      bw.added_mx[k] = am[0], bw.added_my[k] = am[1], bw.added_inertia[k] = am[2];
+      load.added = {am[0], am[1], am[2]};
+    }
+    // The flume's pressures of a window reflect the caisson's acceleration of the window before
+    // (serial) or of the one before that (parallel): the accelerations handed over, newest first.
+    std::array<std::array<double, 3>, 2> handed{};
+    while (auto w = ep.next_window()) {
+      load.lagged_accel = handed[settings.scheme == 1 ? 0 : 1];
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto p = ep.pressure_in();
+      std::copy(p.begin(), p.end(), load.pressure.begin());
+      const double window = w->t1 - w->t0;
+      const long n = std::max(1L, std::lround(std::ceil(window / dem_dt - 1e-9)));
+      sim.set_dt(window / double(n));
+      const Bodies& b = sim.bodies();
+      const double u0 = b.vx[k], v0 = b.vy[k], w0 = b.omega[k];
+      for (long i = 0; i < n; ++i) {
+        const double step_dt = sim.dt();
+        sim.step();
+        after_step(++step, step_dt, i == n - 1 && w->t1 >= end - tol);
+        if (i % 64 == 63) ep.heartbeat();
+      }
+      // the caisson's rigid motion at the window's end: each panel's velocity u + omega x r
+      const double c0 = std::cos(b.theta[k]), s0 = std::sin(b.theta[k]);
+      const auto vel = ep.velocity_out();
+      for (std::size_t i = 0; i < load.size(); ++i) {
+        const double rx = c0 * load.dx[i] - s0 * load.dy[i], ry = s0 * load.dx[i] + c0 * load.dy[i];
+        vel[2 * i] = b.vx[k] - b.omega[k] * ry, vel[2 * i + 1] = b.vy[k] + b.omega[k] * rx;
+      }
+      const auto st = ep.caisson_out();
+      const double state[coupler::kCaissonValues] = {b.x[k],
+                                                     b.y[k],
+                                                     b.theta[k] - theta0,
+                                                     b.vx[k],
+                                                     b.vy[k],
+                                                     b.omega[k],
+                                                     (b.vx[k] - u0) / window,
+                                                     (b.vy[k] - v0) / window,
+                                                     (b.omega[k] - w0) / window};
+      std::copy(std::begin(state), std::end(state), st.begin());
+      handed[1] = handed[0], handed[0] = {state[6], state[7], state[8]};
+      ep.finish_window(0.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                       static_cast<std::uint32_t>(n));
+    }
+    if (ep.state() != coupler::RunState::Finished)
+      throw cosim::RunError(
+          fmt::format("t = {:.6g} s: the coupler stopped the run (the other side failed, or a "
+                      "signal); dem.h5 keeps what was computed",
+                      sim.time()));
+  } catch (const cosim::Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (ep.state() != coupler::RunState::Failed) ep.fail(e.what());
+    throw;
+  }
+}
+
 }  // namespace
 
 int run_case(const cosim::RunOptions& o) {
-  if (!o.attach.empty()) throw cosim::RunError("dem run --attach: the coupled DEM is not built yet");
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
   CaseScene cs = scene_from_case(c);
   for (const std::string& note : cs.notes) cosim::log_line(kProgram, o.quiet, note);
@@ -351,7 +444,14 @@ int run_case(const cosim::RunOptions& o) {
   const double warn_at = cs.overlap_warning;
 
   Simulation sim(std::move(cs.scene));
-  if (plan.replaying()) sim.panel_load() = attach_panels(sim.bodies(), cs.caisson, cs.panels);
+  if (!o.attach.empty()) {
+    if (cs.caisson < 0)
+      c.fail("dem.body", "dem run --attach: a coupled run needs a [[dem.body]] with role = \"caisson\"");
+    if (cs.panels.empty())
+      c.fail("dem.panels.outline", "dem run --attach: the caisson is not a rectangle: give its outline");
+    if (!o.replay.empty()) c.fail("dem", "dem run: --attach and --replay exclude each other");
+  }
+  if (plan.replaying() || !o.attach.empty()) sim.panel_load() = attach_panels(sim.bodies(), cs.caisson, cs.panels);
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
   Output out(o.out, c, sim, cs.caisson);
@@ -362,55 +462,63 @@ int run_case(const cosim::RunOptions& o) {
   long checks = 0;
   out.snapshot();
   out.series(0.0);
+  // After each step: overlap watch, the finite check, the rows that are due (and at the last step).
+  auto after_step = [&](long k, double step_dt, bool last) {
+    const double ov = sim.contacts().max_overlap_ratio;
+    worst_since_row = std::max(worst_since_row, ov);
+    if (ov > worst) worst = ov, worst_time = sim.time();
+    if (ov > warn_at && !warned) {
+      warned = true;
+      cosim::log_line(kProgram, false,  // a warning is printed even with --quiet
+                      fmt::format("warning: overlap {:.1f} % of the smaller diameter at t = {:.4g} s (above "
+                                  "dem.overlap_warning = {:.0f} %): the contact springs are soft for this load",
+                                  100 * ov, sim.time(), 100 * warn_at));
+    }
+    const bool series = series_clock.due(sim.time(), step_dt) || last;
+    const bool snapshot = snapshot_clock.due(sim.time(), step_dt) || last;
+    // Nothing non-finite reaches the file: the state is checked before every row is written
+    // (and the kinetic energy, which overflows first, before a series row).
+    bool state_finite = true;
+    if (series || snapshot || k % kFiniteCheckEvery == 0) {
+      const auto c0 = std::chrono::steady_clock::now();
+      state_finite = sim.state_is_finite();
+      check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      ++checks;
+    }
+    if (!state_finite) {
+      finite = false;
+      throw cosim::RunError(
+          fmt::format("t = {:.6g} s, step {}: the state is not finite: {} (the file holds the "
+                      "rows up to the last finite one)",
+                      sim.time(), k, sim.first_non_finite()));
+    }
+    if (series && !std::isfinite(sim.kinetic_energy())) {
+      finite = false;
+      throw cosim::RunError(
+          fmt::format("t = {:.6g} s, step {}: the kinetic energy overflows (speeds above 1e150 "
+                      "m/s): a runaway (the file holds the rows up to the last finite one)",
+                      sim.time(), k));
+    }
+    if (series) {
+      out.series(worst_since_row);
+      worst_since_row = 0;
+    }
+    if (snapshot) out.snapshot();
+    out.flush_if_due();
+    if (k % 64 == 0)
+      progress.update(sim.time(), fmt::format("{} contacts, overlap {:.2f} %", sim.contacts().contacts, 100 * ov));
+    cosim::check_interrupt();
+  };
   try {
-    for (long k = 1; k <= steps; ++k) {
-      plan.before_step(sim);
-      const double step_dt = sim.dt();
-      sim.step();
-      const double ov = sim.contacts().max_overlap_ratio;
-      worst_since_row = std::max(worst_since_row, ov);
-      if (ov > worst) worst = ov, worst_time = sim.time();
-      if (ov > warn_at && !warned) {
-        warned = true;
-        cosim::log_line(kProgram, false,  // a warning is printed even with --quiet
-                        fmt::format("warning: overlap {:.1f} % of the smaller diameter at t = {:.4g} s (above "
-                                    "dem.overlap_warning = {:.0f} %): the contact springs are soft for this load",
-                                    100 * ov, sim.time(), 100 * warn_at));
+    if (!o.attach.empty()) {
+      run_windows(o.attach, c, cs, sim, after_step, o.quiet);
+    } else {
+      for (long k = 1; k <= steps; ++k) {
+        plan.before_step(sim);
+        const double step_dt = sim.dt();
+        sim.step();
+        after_step(k, step_dt, k == steps);
       }
-      const bool series = series_clock.due(sim.time(), step_dt) || k == steps;
-      const bool snapshot = snapshot_clock.due(sim.time(), step_dt) || k == steps;
-      // Nothing non-finite reaches the file: the state is checked before every row is written
-      // (and the kinetic energy, which overflows first, before a series row).
-      bool state_finite = true;
-      if (series || snapshot || k % kFiniteCheckEvery == 0) {
-        const auto c0 = std::chrono::steady_clock::now();
-        state_finite = sim.state_is_finite();
-        check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-        ++checks;
-      }
-      if (!state_finite) {
-        finite = false;
-        throw cosim::RunError(
-            fmt::format("t = {:.6g} s, step {}: the state is not finite: {} (the file holds the "
-                        "rows up to the last finite one)",
-                        sim.time(), k, sim.first_non_finite()));
-      }
-      if (series && !std::isfinite(sim.kinetic_energy())) {
-        finite = false;
-        throw cosim::RunError(
-            fmt::format("t = {:.6g} s, step {}: the kinetic energy overflows (speeds above 1e150 "
-                        "m/s): a runaway (the file holds the rows up to the last finite one)",
-                        sim.time(), k));
-      }
-      if (series) {
-        out.series(worst_since_row);
-        worst_since_row = 0;
-      }
-      if (snapshot) out.snapshot();
-      out.flush_if_due();
-      if (k % 64 == 0)
-        progress.update(sim.time(), fmt::format("{} contacts, overlap {:.2f} %", sim.contacts().contacts, 100 * ov));
-      cosim::check_interrupt();
     }
   } catch (...) {
     out.close(finite);  // what was computed stays readable (a non-finite state is no restart)

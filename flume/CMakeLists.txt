@@ -17,7 +17,7 @@ add_library(flume_case STATIC case_config.cpp)
 target_link_libraries(flume_case PUBLIC flume_core cosim_schema cosim_shared PRIVATE cosim_flags)
 
 add_executable(flume main.cpp run.cpp)
-target_link_libraries(flume PRIVATE flume_case flume_core cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
+target_link_libraries(flume PRIVATE flume_case flume_core coupler_transport cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
 
 # Wave theories for the wave maker (linear, Stokes II and V, solitary, stream function, cnoidal,
 # irregular seas, recorded elevations, wave makers and absorbers); not yet used by the solver.

@@ -19,6 +19,7 @@
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
+#include "coupler/case_settings.hpp"
 #include "flume.hpp"
 #include "parallel.hpp"
 #include "probes.hpp"
@@ -125,6 +126,12 @@ class Output {
     return F;
   }
 
+  /// A coupled run's /interface row at a window's end: the pressures the DEM got for the window.
+  void interface_row(double t, const std::vector<double>& p, const Flume& fl) {
+    const auto F = fl.caisson()->force(p);
+    interface_->append(t, {p, std::span<const double>(F.data(), 3)});
+  }
+
   void diagnostics(const Flume& fl) {
     const StepLog& s = fl.last();
     const double row[11] = {s.dt,
@@ -191,12 +198,87 @@ void check_grid_fits(const cosim::Case& c, const Config& cfg) {
                        nx, ny, nx * ny, need / 1e9, kBytesPerCell, have / 1e9));
 }
 
+/// In a coupled run the coupling decides the caisson's motion: two-way, the DEM's ("coupled");
+/// one-way, held still ("fixed"). A prescribed motion (sine, series) is refused there.
+void take_caisson_motion(const cosim::Case& c, Config& cfg) {
+  if (!c.has("flume.caisson"))
+    c.fail("flume.caisson", "flume run --attach: a coupled run exchanges the caisson's panels: no [flume.caisson]");
+  const std::string& m = cfg.caisson.motion;
+  if (m != "fixed" && m != "coupled")
+    c.fail("flume.caisson.motion",
+           fmt::format("\"{}\" in a coupled run: the DEM moves the caisson (two-way) or it stays still (one-way); "
+                       "use \"fixed\" or \"coupled\"",
+                       m));
+  cfg.caisson.motion = c.text("coupling.mode") == "two-way" ? "coupled" : "fixed";
+}
+
+/// The flume's side of a coupled run (DESIGN.md section 2): publish the panels and the stable
+/// step, then, window by window, take the DEM's caisson motion (two-way), step to the window's
+/// end exactly, hand over the panel pressures and write the /interface row of the window (the
+/// pressures the DEM got: this window's end in the serial scheme, the one before in parallel).
+template <class OneStep, class Log>
+void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Output& output, OneStep&& one_step,
+                 double eps, Log&& log) {
+  const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
+  coupler::Endpoint ep(segment, coupler::Side::Flume);
+  const Numerics& n = fl.config().numerics;
+  double last_window = 0;  // 0 before the first
+  // The window the flume proposes: its stable step now, as limit_dt would take it, grown from the
+  // last window (not from its last step, which an output time may have cut short).
+  auto proposal = [&] {
+    if (n.dt_fixed > 0) return n.dt_fixed;
+    const auto lim = fl.stability_limits();
+    double dt = std::min(*std::min_element(lim.begin(), lim.end()), n.dt_max);
+    return std::min(dt, last_window > 0 ? n.dt_growth * last_window : n.dt_initial);
+  };
+  std::vector<double> rows, p_now, p_got;
+  for (const Panel& q : fl.caisson()->panels()) rows.insert(rows.end(), {q.x, q.y, q.nx, q.ny, q.length});
+  fl.panel_pressures(p_now);
+  try {
+    ep.publish_panels(rows, proposal(), p_now);
+    if (const std::string m = ep.handshake(rows, settings); !m.empty())
+      throw cosim::RunError("coupling handshake: " + m);
+    log(fmt::format("coupled through {}: {} panels, {}", segment, rows.size() / 5,
+                    settings.mode == 0 ? "the caisson moves with the DEM" : "the caisson held still (one-way)"));
+    p_got = p_now;
+    while (auto w = ep.next_window()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (settings.mode == 0) {
+        const auto k = ep.caisson_in();
+        fl.set_caisson_motion({k[3], k[4], k[5]}, {k[6], k[7], k[8]});
+      }
+      while (fl.time() < w->t1 - eps) {
+        one_step(w->t1);
+        ep.heartbeat();
+      }
+      last_window = w->t1 - w->t0;
+      fl.panel_pressures(p_now);
+      std::copy(p_now.begin(), p_now.end(), ep.pressure_out().begin());
+      output.interface_row(w->t1, settings.scheme == 1 ? p_now : p_got, fl);
+      p_got = p_now;
+      ep.finish_window(proposal(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if (ep.state() != coupler::RunState::Finished)
+      throw cosim::RunError(
+          fmt::format("t = {:.6g} s: the coupler stopped the run (the other side failed, or a "
+                      "signal); flume.h5 keeps what was computed",
+                      fl.time()));
+  } catch (const cosim::Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    if (ep.state() != coupler::RunState::Failed) ep.fail(e.what());
+    throw;
+  }
+}
+
 }  // namespace
 
 int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
   if (!c.has("flume")) c.fail("flume", "the case has no [flume] section: nothing for the flume to run");
-  const Config cfg = config_from_case(c);
+  const bool coupled = !o.attach.empty();
+  Config cfg = config_from_case(c);
+  if (coupled) take_caisson_motion(c, cfg);
   check_grid_fits(c, cfg);
   auto log = [&](const std::string& m) { cosim::log_line(kProgram, o.quiet, m); };
 
@@ -314,13 +396,14 @@ int run_case(const cosim::RunOptions& o) {
   next_fields = dt_fields;
   output.probes(fl);
   next_probes = dt_probes;
-  output.interface(fl);
+  if (!coupled) output.interface(fl);  // coupled: one /interface row per window (run_windows)
   next_iface = dt_iface;
-  while (fl.time() < t_end - eps) {
+  // One step towards `until` (the run's end, or a coupling window's end), cut at output times.
+  auto one_step = [&](double until) {
     cosim::check_interrupt();  // Ctrl-C / SIGTERM: unwind, so flume.h5 is flushed
-    double stop = std::min(t_end, next_fields);
+    double stop = std::min(until, next_fields);
     if (dt_probes > 0) stop = std::min(stop, next_probes);
-    if (cs && dt_iface > 0) stop = std::min(stop, next_iface);
+    if (cs && dt_iface > 0 && !coupled) stop = std::min(stop, next_iface);
     fl.stop_at(stop);
     fl.step();
     const StepLog& s = fl.last();
@@ -341,7 +424,7 @@ int run_case(const cosim::RunOptions& o) {
       output.probes(fl);
       while (dt_probes > 0 && due(next_probes)) next_probes += dt_probes;
     }
-    if (cs && (dt_iface == 0 || due(next_iface))) {
+    if (cs && !coupled && (dt_iface == 0 || due(next_iface))) {
       output.interface(fl);
       while (dt_iface > 0 && due(next_iface)) next_iface += dt_iface;
     }
@@ -360,7 +443,11 @@ int run_case(const cosim::RunOptions& o) {
       while (due(next_fields)) next_fields += dt_fields;
     }
     progress.update(fl.time(), fmt::format("dt {:.3g} s  Co {:.2f}  CG {}", s.dt, s.max_courant, s.poisson_iterations));
-  }
+  };
+  if (coupled)
+    run_windows(o.attach, c, fl, output, one_step, eps, log);
+  else
+    while (fl.time() < t_end - eps) one_step(t_end);
   // ----
   const double wall = progress.wall_seconds(), cpu = cpu_seconds() - cpu0;
   progress.finish(fl.time());

@@ -1,0 +1,191 @@
+// `coupler run` end to end on cases/verification/coupled_caisson.toml (the paper's caisson on a
+// rigid crest in a 6 m tank under small regular waves): the exchange in both directions, the
+// window bookkeeping of coupling.h5 against DESIGN.md section 2, the DEM's fluid force against the
+// flume's panel force, the replay of a one-way run (DESIGN.md section 4), a handshake mismatch and
+// a killed side. The runs are short (1 s of waves); the physics of the coupled caisson (the
+// paper's Fig. 7) is the paper case's, not this test's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cosim/h5.hpp"
+#include "dem_cli.hpp"
+
+namespace {
+
+using namespace dem_cli;
+
+const std::string kCase = kSrc + "/cases/verification/coupled_caisson.toml";
+constexpr double kEnd = 1.0, kMaxWindow = 0.01, kDemDt = 2e-5;
+
+std::string coupler_run(const std::string& out, const std::string& sets = "") {
+  return kBin + "/coupler run " + kCase + " --quiet --out " + kOut + "/" + out +
+         " --set run.end_time=" + std::to_string(kEnd) + " " + sets;
+}
+
+std::vector<double> rows(const std::string& file, const std::string& set, std::vector<std::uint64_t>* shape = nullptr) {
+  return cosim::h5::read(kOut + "/" + file, set, shape);
+}
+
+/// Segments of runs started by the coupler `pid` still in /dev/shm.
+int leftover_segments(const std::string& pid) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
+    n += e.path().filename().string().rfind("cosim-" + pid + "-", 0) == 0;
+  return n;
+}
+
+struct Runs : ::testing::Test {
+  static void SetUpTestSuite() {
+    for (const char* mode : {"two-way", "one-way"}) {
+      // a /caisson row every DEM step: every window's end among them
+      const Result r =
+          sh(coupler_run(mode, std::string("--set coupling.mode=") + mode + " --set dem.output.series_interval=0"));
+      ASSERT_EQ(r.code, 0) << r.output;
+    }
+  }
+};
+
+// DESIGN.md section 2: window = min(flume's stable step, coupling.max_window), contiguous from 0
+// to run.end_time; the DEM sub-cycles ceil(window / dem.dt) equal steps. One /interface row per
+// window at the window's end (section 4).
+TEST_F(Runs, WindowsTileTheRunAndTheDemSubCycles) {
+  const auto t = rows("two-way/coupling.h5", "/windows/time"), dt = rows("two-way/coupling.h5", "/windows/dt");
+  const auto sub = rows("two-way/coupling.h5", "/windows/substeps");
+  const auto it = rows("two-way/flume.h5", "/interface/time");
+  ASSERT_GT(t.size(), 50u);
+  ASSERT_EQ(it.size(), t.size());
+  double prev = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(t[k] - dt[k], prev, 1e-12) << "window " << k;
+    EXPECT_LE(dt[k], kMaxWindow * (1 + 1e-12)) << "window " << k;
+    EXPECT_EQ(sub[k], std::ceil(dt[k] / kDemDt - 1e-9)) << "window " << k;
+    EXPECT_NEAR(it[k], t[k], 1e-12) << "window " << k;
+    prev = t[k];
+  }
+  EXPECT_NEAR(t.back(), kEnd, 1e-12);
+  check_layout("two-way");
+}
+
+// The DEM's fluid force on the caisson at a window's end is the flume's /interface/force of that
+// window: the same pressures on the same panels (both sides cut them from the case), summed by the
+// DEM at the caisson's present pose. The difference is the rotation: |dF| <= |theta| |F| + round-off.
+TEST_F(Runs, DemForceIsTheFlumePanelForceOfTheWindow) {
+  const auto wt = rows("two-way/flume.h5", "/interface/time"), wf = rows("two-way/flume.h5", "/interface/force");
+  const auto ct = rows("two-way/dem.h5", "/caisson/time"), cf = rows("two-way/dem.h5", "/caisson/force");
+  const auto cp = rows("two-way/dem.h5", "/caisson/position");
+  std::size_t matched = 0;
+  double worst = 0;
+  for (std::size_t r = 1; r < ct.size(); ++r) {
+    const auto k = std::size_t(std::lower_bound(wt.begin(), wt.end(), ct[r] - 1e-12) - wt.begin());
+    if (k >= wt.size() || std::abs(wt[k] - ct[r]) > 1e-12) continue;
+    ++matched;
+    const double F = std::hypot(wf[3 * k], wf[3 * k + 1]), theta = std::abs(cp[3 * r + 2]);
+    for (int c = 0; c < 2; ++c) {
+      const double d = std::abs(cf[3 * r + c] - wf[3 * k + c]);
+      worst = std::max(worst, d / F);
+      EXPECT_LE(d, (theta + 1e-12) * F * 1.01 + 1e-9) << "t " << ct[r] << " component " << c;
+    }
+  }
+  std::printf("DEM force against the flume's at %zu window ends: largest difference %.3g of |F|\n", matched, worst);
+  EXPECT_GT(matched, 50u);
+}
+
+// Both directions work: pressures reach the DEM (its caisson feels the buoyancy and the waves:
+// the fluid force is the flume's, above), and in two-way the DEM's motion reaches the flume
+// (its moving walls are volume sources, so the pressures differ from one-way's, where the
+// caisson stays still and the flume's sources add no water).
+TEST_F(Runs, TwoWayFeedsTheCaissonMotionBackOneWayDoesNot) {
+  const auto s2 = rows("two-way/flume.h5", "/diagnostics/source"), s1 = rows("one-way/flume.h5", "/diagnostics/source");
+  double moved2 = 0, moved1 = 0;
+  for (double v : s2) moved2 += std::abs(v);
+  for (double v : s1) moved1 += std::abs(v);
+  EXPECT_GT(moved2, 0.0);
+  EXPECT_EQ(moved1, 0.0);
+  // The windows differ (the flows differ), so the one-way force is taken linearly between its rows.
+  const auto t2 = rows("two-way/flume.h5", "/interface/time"), f2 = rows("two-way/flume.h5", "/interface/force");
+  const auto t1 = rows("one-way/flume.h5", "/interface/time"), f1 = rows("one-way/flume.h5", "/interface/force");
+  double diff = 0, mean = 0;
+  for (std::size_t k = 0; k < t2.size(); ++k) {
+    const auto j = std::size_t(std::lower_bound(t1.begin(), t1.end(), t2[k]) - t1.begin());
+    if (j == 0 || j >= t1.size()) continue;
+    const double w = (t2[k] - t1[j - 1]) / (t1[j] - t1[j - 1]);
+    const double fy1 = (1 - w) * f1[3 * (j - 1) + 1] + w * f1[3 * j + 1];
+    diff = std::max(diff, std::abs(f2[3 * k + 1] - fy1)), mean += fy1 / double(t2.size());
+  }
+  std::printf(
+      "vertical panel force, two-way against one-way: largest difference %.4g N/m (mean %.4g N/m); water "
+      "the moving walls moved %.3g m^2\n",
+      diff, mean, moved2);
+  EXPECT_GT(diff, 0.01 * std::abs(mean));
+}
+
+// DESIGN.md section 4: `dem run --replay RUN/run.h5` of a one-way run applies the recorded
+// pressures window by window with the recorded sub-steps: the same caisson trajectory, at the
+// same instants, to 1e-9 m (the arithmetic is the same: it repeats to the last bit).
+TEST_F(Runs, ReplayOfAOneWayRunGivesTheSameTrajectory) {
+  const Result r =
+      sh(kBin + "/dem run " + kCase + " --quiet --set run.end_time=" + std::to_string(kEnd) +
+         " --set dem.output.series_interval=0 --replay " + kOut + "/one-way/run.h5 --out " + kOut + "/replay/dem.h5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t1 = rows("one-way/dem.h5", "/caisson/time"), t2 = rows("replay/dem.h5", "/caisson/time");
+  const auto x1 = rows("one-way/dem.h5", "/caisson/position"), x2 = rows("replay/dem.h5", "/caisson/position");
+  ASSERT_EQ(t1.size(), t2.size());
+  double worst = 0, moved = 0;
+  for (std::size_t k = 0; k < t1.size(); ++k) {
+    EXPECT_EQ(t1[k], t2[k]) << "row " << k;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(x1[3 * k + c] - x2[3 * k + c]));
+    moved = std::max(moved, std::hypot(x1[3 * k], x1[3 * k + 1]));
+  }
+  std::printf("replay: %zu rows, largest difference %.3g (m, rad); the caisson moved up to %.3g m\n", t1.size(), worst,
+              moved);
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_GT(moved, 1e-6);  // it moved: the comparison is not of two resting caissons
+}
+
+// The serial scheme (flume first): the DEM gets the pressures of the window's own end, so the
+// /interface row of a window is the flume's pressure at that window's end; bookkeeping as above.
+TEST(Serial, RunsAndRecordsEveryWindow) {
+  const Result r = sh(coupler_run("serial", "--set coupling.scheme=serial --set run.end_time=0.3"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = rows("serial/coupling.h5", "/windows/time"), it = rows("serial/flume.h5", "/interface/time");
+  ASSERT_EQ(t.size(), it.size());
+  EXPECT_NEAR(t.back(), 0.3, 1e-12);
+}
+
+// A DEM that cuts its caisson differently (dem.panels.dx = 0.04 m: 10 panels a face where the
+// flume has 20) fails the handshake, which names both sides' values; exit 1, no segment left.
+TEST(Faults, PanelMismatchStopsTheRunNamingBothSides) {
+  const Result r = sh("(" + coupler_run("mismatch", "--set dem.panels.dx=0.04 --set dem.panels.dy=0.04") +
+                      " & pid=$!; wait $pid; echo exit=$? pid=$pid)");
+  EXPECT_NE(r.output.find("exit=1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("panels: the flume has 80"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the dem 40"), std::string::npos) << r.output;
+  const std::string pid = r.output.substr(
+      r.output.find("pid=") + 4, r.output.find_first_of("\n", r.output.find("pid=")) - r.output.find("pid=") - 4);
+  EXPECT_EQ(leftover_segments(pid), 0);
+}
+
+// DESIGN.md section 2, faults: the DEM killed mid-run -> the flume stops and flushes, the segment
+// is removed, the coupler exits 1 naming the DEM; what was written stays readable.
+TEST(Faults, KilledDemStopsTheRunCleanly) {
+  const std::string out = kOut + "/killed";
+  const Result r = sh("(" + coupler_run("killed", "--set run.end_time=30") +
+                      " & pid=$!; for i in $(seq 100); do sleep 0.2; [ -s " + out +
+                      "/coupling.h5 ] && break; done; sleep 1; kill -9 $(pgrep -P $pid -x dem); wait $pid; echo "
+                      "exit=$? pid=$pid)");
+  EXPECT_NE(r.output.find("exit=1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dem failed"), std::string::npos) << r.output;
+  const std::string pid = r.output.substr(
+      r.output.find("pid=") + 4, r.output.find_first_of("\n", r.output.find("pid=")) - r.output.find("pid=") - 4);
+  EXPECT_EQ(leftover_segments(pid), 0);
+  const auto t = rows("killed/flume.h5", "/interface/time");
+  EXPECT_GT(t.size(), 0u);
+  EXPECT_LT(t.back(), 30.0);
+}
+
+}  // namespace
