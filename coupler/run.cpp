@@ -67,14 +67,69 @@ class WindowLog {
   cosim::h5::Series* rows_ = nullptr;
 };
 
+/// A case without the two sides or without a caisson has nothing to exchange: the sides it has
+/// run side by side, supervised, uncoupled.
+int run_side_by_side(const cosim::Case& c, const cosim::RunOptions& o) {
+  const std::filesystem::path run_dir = o.out;
+  std::filesystem::create_directories(run_dir);
+  {
+    std::ofstream keep(run_dir / "case.toml");
+    keep << c.text_after_overrides();
+  }
+  const bool has_flume = c.has("flume"), has_dem = c.has("dem");
+  if (!has_flume && !has_dem) c.fail("run", "the case has neither a [flume] nor a [dem] section: nothing to run");
+  if (has_flume && has_dem)
+    cosim::log_line("coupler", o.quiet,
+                    "no [flume.caisson]: nothing to exchange; running the flume and the DEM side by side, uncoupled");
+
+  remove_stale_segments();  // left in /dev/shm by runs that were killed outright
+  const std::string bin = own_bin_dir();
+  setenv("COSIM_PROGRESS", "plain", 1);  // two solvers, one terminal: plain log lines from each
+  auto args_for = [&](const std::string& out) {
+    std::vector<std::string> a{"run", o.case_file, "--out", out};
+    for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});
+    if (o.quiet) a.push_back("--quiet");
+    return a;
+  };
+  std::vector<Child> children;
+  if (has_flume) children.push_back(spawn("flume", bin + "/flume", args_for((run_dir / "flume.h5").string())));
+  if (has_dem) children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string())));
+  int failed = supervise(children);
+
+  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> links;
+  auto link_if = [&](const std::string& file, const std::string& name, const std::string& object) {
+    try {
+      if (std::filesystem::exists(run_dir / file) && cosim::h5::exists((run_dir / file).string(), object))
+        links.push_back({name, {file, object}});
+    } catch (const std::exception&) {
+      // A side killed while creating its file leaves nothing to link; the run's error says why.
+    }
+  };
+  link_if("flume.h5", "flume", "/");
+  link_if("dem.h5", "dem", "/");
+  link_if("flume.h5", "interface", "/interface");
+  link_if("dem.h5", "caisson", "/caisson");
+  cosim::h5::write_links((run_dir / "run.h5").string(), c.text_after_overrides(), links);
+
+  if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
+  if (failed >= 0 && WIFEXITED(children[static_cast<std::size_t>(failed)].status) &&
+      WEXITSTATUS(children[static_cast<std::size_t>(failed)].status) == cosim::kExitBadInput)
+    throw cosim::InputError(fmt::format("{} refused the case (see its message above); the other side was stopped",
+                                        children[static_cast<std::size_t>(failed)].name));
+  if (failed >= 0)
+    throw cosim::RunError(fmt::format("{} failed ({}); the other side was stopped; files in {} keep what was written",
+                                      children[static_cast<std::size_t>(failed)].name,
+                                      describe_status(children[static_cast<std::size_t>(failed)].status),
+                                      run_dir.string()));
+  cosim::log_line("coupler", o.quiet, fmt::format("done: {}", (run_dir / "run.h5").string()));
+  return cosim::kExitOk;
+}
+
 }  // namespace
 
 int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
-  if (!c.has("flume")) c.fail("flume", "a coupled run needs a [flume] section (and a [dem] one)");
-  if (!c.has("dem")) c.fail("dem", "a coupled run needs a [dem] section (and a [flume] one)");
-  if (!c.has("flume.caisson"))
-    c.fail("flume.caisson", "a coupled run exchanges the caisson's panels: the case has no [flume.caisson]");
+  if (!c.has("flume") || !c.has("dem") || !c.has("flume.caisson")) return run_side_by_side(c, o);
   const Endpoint::Settings settings = settings_from_case(c);
   const double t_end = c.real("run.end_time"), heartbeat = c.real("coupling.heartbeat_timeout");
   const std::filesystem::path run_dir = o.out;
@@ -174,6 +229,10 @@ int run_case(const cosim::RunOptions& o) {
 
   if (signal == 0) signal = cosim::interrupt_signal();
   if (signal) throw cosim::Interrupted{signal};
+  if (failure && WIFEXITED(children[static_cast<std::size_t>(failure->side)].status) &&
+      WEXITSTATUS(children[static_cast<std::size_t>(failure->side)].status) == cosim::kExitBadInput)
+    throw cosim::InputError(fmt::format("{} refused the case (see its message above); the other side was stopped",
+                                        side_name(failure->side)));
   if (failure)
     throw cosim::RunError(fmt::format("{} failed: {}; the other side was stopped; files in {} keep what was written",
                                       side_name(failure->side), failure->message, run_dir.string()));

@@ -20,7 +20,7 @@ namespace {
 using namespace dem_cli;
 
 const std::string kCase = kSrc + "/cases/verification/coupled_caisson.toml";
-constexpr double kEnd = 1.0, kMaxWindow = 0.01, kDemDt = 2e-5;
+constexpr double kEnd = 1.0, kMaxWindow = 0.001, kDemDt = 2e-5;
 
 std::string coupler_run(const std::string& out, const std::string& sets = "") {
   return kBin + "/coupler run " + kCase + " --quiet --out " + kOut + "/" + out +
@@ -57,7 +57,7 @@ TEST_F(Runs, WindowsTileTheRunAndTheDemSubCycles) {
   const auto t = rows("two-way/coupling.h5", "/windows/time"), dt = rows("two-way/coupling.h5", "/windows/dt");
   const auto sub = rows("two-way/coupling.h5", "/windows/substeps");
   const auto it = rows("two-way/flume.h5", "/interface/time");
-  ASSERT_GT(t.size(), 50u);
+  ASSERT_GE(t.size(), std::size_t(kEnd / kMaxWindow));
   ASSERT_EQ(it.size(), t.size());
   double prev = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
@@ -92,7 +92,7 @@ TEST_F(Runs, DemForceIsTheFlumePanelForceOfTheWindow) {
     }
   }
   std::printf("DEM force against the flume's at %zu window ends: largest difference %.3g of |F|\n", matched, worst);
-  EXPECT_GT(matched, 50u);
+  EXPECT_GE(matched, std::size_t(kEnd / kMaxWindow));
 }
 
 // Both directions work: pressures reach the DEM (its caisson feels the buoyancy and the waves:
@@ -122,6 +122,21 @@ TEST_F(Runs, TwoWayFeedsTheCaissonMotionBackOneWayDoesNot) {
       "the moving walls moved %.3g m^2\n",
       diff, mean, moved2);
   EXPECT_GT(diff, 0.01 * std::abs(mean));
+}
+
+// The two-way exchange is stable here: once the caisson has settled into its springs (0.5 s on,
+// before the first wave arrives at about 1.5 s) the vertical fluid force is the still-water
+// buoyancy rho g B d = 1000 x 9.81 x 0.4 x 0.3 = 1177.2 N/m (Archimedes; the 0.65 mm of
+// settlement changes it by 0.2 %). Measured: 1117..1221 N/m; bound 10 %. The explicit exchange
+// without the added mass blows up within 0.01 s, and with 0.01 s windows cycles at -11..+6 kN/m.
+TEST_F(Runs, TwoWaySettlesToTheBuoyancy) {
+  const auto t = rows("two-way/flume.h5", "/interface/time"), f = rows("two-way/flume.h5", "/interface/force");
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= 0.5) lo = std::min(lo, f[3 * k + 1]), hi = std::max(hi, f[3 * k + 1]);
+  std::printf("two-way vertical force over 0.5..1 s: %.5g .. %.5g N/m (buoyancy 1177.2)\n", lo, hi);
+  EXPECT_NEAR(lo, 1177.2, 0.1 * 1177.2);
+  EXPECT_NEAR(hi, 1177.2, 0.1 * 1177.2);
 }
 
 // DESIGN.md section 4: `dem run --replay RUN/run.h5` of a one-way run applies the recorded
