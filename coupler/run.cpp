@@ -67,6 +67,26 @@ class WindowLog {
   cosim::h5::Series* rows_ = nullptr;
 };
 
+/// RUN/run.h5: links to the files of the run that exist (DESIGN.md section 4).
+void write_run_links(const std::filesystem::path& run_dir, const cosim::Case& c) {
+  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> links;
+  auto link_if = [&](const std::string& file, const std::string& name, const std::string& object) {
+    try {
+      if (std::filesystem::exists(run_dir / file) && cosim::h5::exists((run_dir / file).string(), object))
+        links.push_back({name, {file, object}});
+    } catch (const std::exception&) {
+      // A side killed while creating its file leaves nothing to link; the run's error says why.
+    }
+  };
+  link_if("flume.h5", "flume", "/");
+  link_if("dem.h5", "dem", "/");
+  link_if("coupling.h5", "coupling", "/");
+  link_if("flume.h5", "interface", "/interface");
+  link_if("dem.h5", "caisson", "/caisson");
+  link_if("coupling.h5", "windows", "/windows");
+  cosim::h5::write_links((run_dir / "run.h5").string(), c.text_after_overrides(), links);
+}
+
 /// A case without the two sides or without a caisson has nothing to exchange: the sides it has
 /// run side by side, supervised, uncoupled.
 int run_side_by_side(const cosim::Case& c, const cosim::RunOptions& o) {
@@ -96,20 +116,7 @@ int run_side_by_side(const cosim::Case& c, const cosim::RunOptions& o) {
   if (has_dem) children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string())));
   int failed = supervise(children);
 
-  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> links;
-  auto link_if = [&](const std::string& file, const std::string& name, const std::string& object) {
-    try {
-      if (std::filesystem::exists(run_dir / file) && cosim::h5::exists((run_dir / file).string(), object))
-        links.push_back({name, {file, object}});
-    } catch (const std::exception&) {
-      // A side killed while creating its file leaves nothing to link; the run's error says why.
-    }
-  };
-  link_if("flume.h5", "flume", "/");
-  link_if("dem.h5", "dem", "/");
-  link_if("flume.h5", "interface", "/interface");
-  link_if("dem.h5", "caisson", "/caisson");
-  cosim::h5::write_links((run_dir / "run.h5").string(), c.text_after_overrides(), links);
+  write_run_links(run_dir, c);
 
   if (int sig = cosim::interrupt_signal()) throw cosim::Interrupted{sig};
   if (failed >= 0 && WIFEXITED(children[static_cast<std::size_t>(failed)].status) &&
@@ -210,22 +217,7 @@ int run_case(const cosim::RunOptions& o) {
   record.reset();       // coupling.h5 closed: run.h5 links it
   supervise(children);  // both sides flush their files and end (a stopped side exits non-zero)
 
-  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> links;
-  auto link_if = [&](const std::string& file, const std::string& name, const std::string& object) {
-    try {
-      if (std::filesystem::exists(run_dir / file) && cosim::h5::exists((run_dir / file).string(), object))
-        links.push_back({name, {file, object}});
-    } catch (const std::exception&) {
-      // A side killed while creating its file leaves nothing to link; the run's error says why.
-    }
-  };
-  link_if("flume.h5", "flume", "/");
-  link_if("dem.h5", "dem", "/");
-  link_if("coupling.h5", "coupling", "/");
-  link_if("flume.h5", "interface", "/interface");
-  link_if("dem.h5", "caisson", "/caisson");
-  link_if("coupling.h5", "windows", "/windows");
-  cosim::h5::write_links((run_dir / "run.h5").string(), c.text_after_overrides(), links);
+  write_run_links(run_dir, c);
 
   if (signal == 0) signal = cosim::interrupt_signal();
   if (signal) throw cosim::Interrupted{signal};
