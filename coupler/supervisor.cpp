@@ -55,7 +55,10 @@ int supervise(std::vector<Child>& children, double grace_s) {
   std::chrono::steady_clock::time_point stop_time{};
   auto stop_all = [&](int sig) {
     for (auto& c : children)
-      if (c.running) kill(c.pid, sig);
+      if (c.running) {
+        kill(c.pid, sig);
+        if (sig == SIGTERM) kill(c.pid, SIGCONT);  // a stopped (hung) child handles SIGTERM only when resumed
+      }
   };
   for (;;) {
     bool any = false;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -185,22 +186,55 @@ TEST(Faults, PanelMismatchStopsTheRunNamingBothSides) {
   EXPECT_EQ(leftover_segments(pid), 0);
 }
 
-// DESIGN.md section 2, faults: the DEM killed mid-run -> the flume stops and flushes, the segment
-// is removed, the coupler exits 1 naming the DEM; what was written stays readable.
-TEST(Faults, KilledDemStopsTheRunCleanly) {
-  const std::string out = kOut + "/killed";
-  const Result r = sh("(" + coupler_run("killed", "--set run.end_time=30") +
-                      " & pid=$!; for i in $(seq 100); do sleep 0.2; [ -s " + out +
-                      "/coupling.h5 ] && break; done; sleep 1; kill -9 $(pgrep -P $pid -x dem); wait $pid; echo "
-                      "exit=$? pid=$pid)");
-  EXPECT_NE(r.output.find("exit=1"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("dem failed"), std::string::npos) << r.output;
-  const std::string pid = r.output.substr(
-      r.output.find("pid=") + 4, r.output.find_first_of("\n", r.output.find("pid=")) - r.output.find("pid=") - 4);
-  EXPECT_EQ(leftover_segments(pid), 0);
-  const auto t = rows("killed/flume.h5", "/interface/time");
-  EXPECT_GT(t.size(), 0u);
-  EXPECT_LT(t.back(), 30.0);
+/// Start a 30 s coupled run `name`, wait until its first windows are on disk, do `action` (a shell
+/// command; $pid is the coupler's), wait for the coupler. Output ends with "exit=CODE pid=PID".
+struct Fault {
+  std::string output, pid;
+  double seconds;
+};
+Fault fault_run(const std::string& name, const std::string& sets, const std::string& action) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = sh("(" + coupler_run(name, "--set run.end_time=30 " + sets) +
+                      " & pid=$!; for i in $(seq 100); do sleep 0.2; [ -s " + kOut + "/" + name +
+                      "/coupling.h5 ] && break; done; sleep 1; " + action + "; wait $pid; echo exit=$? pid=$pid)");
+  const std::size_t at = r.output.find("pid=");
+  const std::string pid = at == std::string::npos ? "" : r.output.substr(at + 4, r.output.find('\n', at) - at - 4);
+  return {r.output, pid, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+}
+
+// DESIGN.md section 2, faults: a side killed mid-run -> the other stops and flushes, the segment
+// is removed, the coupler exits 1 naming the side; what was written stays readable.
+TEST(Faults, KilledSideStopsTheRunCleanly) {
+  for (const std::string side : {"dem", "flume"}) {
+    const Fault f = fault_run("killed_" + side, "", "kill -9 $(pgrep -P $pid -x " + side + ")");
+    EXPECT_NE(f.output.find("exit=1"), std::string::npos) << f.output;
+    EXPECT_NE(f.output.find(side + " failed: the process ended"), std::string::npos) << f.output;
+    EXPECT_EQ(leftover_segments(f.pid), 0);
+    const std::string other = side == "dem" ? "flume.h5" : "dem.h5";
+    const auto t = rows("killed_" + side + "/" + other, side == "dem" ? "/interface/time" : "/caisson/time");
+    EXPECT_GT(t.size(), 0u);
+    EXPECT_LT(t.back(), 30.0);
+  }
+}
+
+// A hung DEM (SIGSTOP: its loop beats no more) is declared after coupling.heartbeat_timeout; the
+// run ends as for a dead one: exit 1 naming the DEM and the silence, no segment left.
+TEST(Faults, HungDemIsDeclaredAfterTheHeartbeatTimeout) {
+  const Fault f = fault_run("hung", "--set coupling.heartbeat_timeout=2", "kill -STOP $(pgrep -P $pid -x dem)");
+  EXPECT_NE(f.output.find("exit=1"), std::string::npos) << f.output;
+  EXPECT_NE(f.output.find("dem failed: no heartbeat for 2 s"), std::string::npos) << f.output;
+  EXPECT_EQ(leftover_segments(f.pid), 0);
+  EXPECT_LT(f.seconds, 20.0);  // the 10 s SIGKILL grace is not needed: the stopped side is resumed to stop
+}
+
+// SIGTERM to the coupler: both sides stop with their files flushed, exit 143, no segment left.
+TEST(Faults, SigtermStopsTheRunWith143) {
+  const Fault f = fault_run("term", "", "kill -TERM $pid");
+  EXPECT_NE(f.output.find("exit=143"), std::string::npos) << f.output;
+  EXPECT_EQ(leftover_segments(f.pid), 0);
+  EXPECT_GT(rows("term/dem.h5", "/caisson/time").size(), 0u);
+  EXPECT_GT(rows("term/flume.h5", "/interface/time").size(), 0u);
+  EXPECT_GT(rows("term/coupling.h5", "/windows/time").size(), 0u);
 }
 
 }  // namespace
