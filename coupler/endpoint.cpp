@@ -153,11 +153,12 @@ std::span<const double> Endpoint::caisson_in() {
   return seg_.caisson(seg_.header().velocity_read.load());
 }
 
-void Endpoint::finish_window(double proposed_dt, double seconds, std::uint32_t substeps) {
+void Endpoint::finish_window(double proposed_dt, double seconds, std::uint32_t substeps, double power) {
   require(Step::InWindow, "finish_window");
   me_->proposed_dt = proposed_dt;
   me_->window_seconds = seconds;
   me_->substeps = substeps;
+  me_->power = power;
   me_->done_seq.store(seg_.header().window_seq.load());
   heartbeat();
   step_ = Step::Ready;

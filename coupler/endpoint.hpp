@@ -48,8 +48,10 @@ class Endpoint {
   std::span<double> caisson_out();        // DEM: caisson x, y, theta at the window's end
   std::span<const double> caisson_in();   // flume: the caisson state beside velocity_in
 
-  /// Close the window: the side's proposal for the next window (flume), its wall time, sub-steps.
-  void finish_window(double proposed_dt, double seconds, std::uint32_t substeps = 0);
+  /// Close the window: the side's proposal for the next window (flume), its wall time, sub-steps,
+  /// and the fluid's work rate on the caisson at the window's end as this side computes it (W/m:
+  /// the flume's -sum p (w . n) L over its panels, the DEM's F . v).
+  void finish_window(double proposed_dt, double seconds, std::uint32_t substeps = 0, double power = 0);
   /// Report a failure: the coordinator stops the run and names this side and the message.
   void fail(const std::string& message, int code = 1);
   /// The coordinator declares a side hung after its heartbeat timeout without a beat. Waits beat

@@ -44,13 +44,15 @@ class WindowLog {
                                        {"residual", {}, ColumnType::Real, "m/s"},
                                        {"flume_seconds", {}, ColumnType::Real, "s"},
                                        {"dem_seconds", {}, ColumnType::Real, "s"},
-                                       {"exchange_seconds", {}, ColumnType::Real, "s"}});
+                                       {"exchange_seconds", {}, ColumnType::Real, "s"},
+                                       {"flume_power", {}, ColumnType::Real, "W/m"},
+                                       {"dem_power", {}, ColumnType::Real, "W/m"}});
   }
   void add(const WindowReport& r) {
-    const double row[7] = {r.dt,          double(r.substeps), double(r.iterations), r.residual, r.flume_seconds,
-                           r.dem_seconds, r.exchange_seconds};
+    const double row[9] = {r.dt,          double(r.substeps), double(r.iterations), r.residual, r.flume_seconds,
+                           r.dem_seconds, r.exchange_seconds, r.flume_power,        r.dem_power};
     auto col = [&](int k) { return std::span<const double>(row + k, 1); };
-    rows_->append(r.t_end, {col(0), col(1), col(2), col(3), col(4), col(5), col(6)});
+    rows_->append(r.t_end, {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8)});
     file_.maybe_flush();
     ++windows, flume_s += r.flume_seconds, dem_s += r.dem_seconds, exchange_s += r.exchange_seconds;
   }

@@ -107,6 +107,8 @@ WindowReport Coordinator::run_window(double t0, double t_end) {
   r.substeps = dem.substeps;
   r.flume_seconds = flume.window_seconds;
   r.dem_seconds = dem.window_seconds;
+  r.flume_power = flume.power;
+  r.dem_power = dem.power;
   double total = seconds_since(start);
   double busy =
       scheme_ == Scheme::Parallel ? std::max(r.flume_seconds, r.dem_seconds) : r.flume_seconds + r.dem_seconds;

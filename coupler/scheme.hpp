@@ -23,6 +23,7 @@ struct WindowReport {
   std::uint32_t substeps = 0, iterations = 1;
   double residual = 0;
   double flume_seconds = 0, dem_seconds = 0, exchange_seconds = 0;
+  double flume_power = 0, dem_power = 0;  // W/m: the fluid's work rate on the caisson, each side's
 };
 
 /// A side failed: its own error message, or the coordinator's finding (dead, silent).

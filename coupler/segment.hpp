@@ -56,6 +56,7 @@ struct alignas(64) SideBlock {
   double proposed_dt = 0;                  // flume: its stable step for the next window (s)
   double window_seconds = 0;               // wall seconds this side spent in the last window
   std::uint32_t substeps = 0;              // dem: sub-steps taken in the last window
+  double power = 0;  // W per metre: the fluid's work rate on the caisson at the window's end, as this side sees it
   char error_message[512] = {};
   boost::interprocess::interprocess_semaphore go{0};
   boost::interprocess::interprocess_semaphore done{0};

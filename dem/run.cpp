@@ -396,8 +396,9 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
                                                      (b.omega[k] - w0) / window};
       std::copy(std::begin(state), std::end(state), st.begin());
       handed[1] = handed[0], handed[0] = {state[6], state[7], state[8]};
+      const double power = b.ext_fx[k] * b.vx[k] + b.ext_fy[k] * b.vy[k] + b.ext_m[k] * b.omega[k];  // F . v
       ep.finish_window(0.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                       static_cast<std::uint32_t>(n));
+                       static_cast<std::uint32_t>(n), power);
     }
     if (ep.state() != coupler::RunState::Finished)
       throw cosim::RunError(

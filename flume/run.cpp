@@ -241,11 +241,14 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
     log(fmt::format("coupled through {}: {} panels, {}", segment, rows.size() / 5,
                     settings.mode == 0 ? "the caisson moves with the DEM" : "the caisson held still (one-way)"));
     p_got = p_now;
+    std::array<double, 3> vel{0, 0, 0};
+    std::vector<double> wn;
     while (auto w = ep.next_window()) {
       const auto t0 = std::chrono::steady_clock::now();
       if (settings.mode == 0) {
         const auto k = ep.caisson_in();
-        fl.set_caisson_motion({k[3], k[4], k[5]}, {k[6], k[7], k[8]});
+        vel = {k[3], k[4], k[5]};
+        fl.set_caisson_motion(vel, {k[6], k[7], k[8]});
       }
       while (fl.time() < w->t1 - eps) {
         one_step(w->t1);
@@ -256,7 +259,12 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
       std::copy(p_now.begin(), p_now.end(), ep.pressure_out().begin());
       output.interface_row(w->t1, settings.scheme == 1 ? p_now : p_got, fl);
       p_got = p_now;
-      ep.finish_window(proposal(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      // the fluid's work rate on the caisson: -sum p (w . n) L with the walls' motion of the window
+      fl.caisson()->normal_velocity(vel, wn);
+      double power = 0;
+      for (std::size_t i = 0; i < wn.size(); ++i) power -= p_now[i] * wn[i] * fl.caisson()->panels()[i].length;
+      ep.finish_window(proposal(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0,
+                       power);
     }
     if (ep.state() != coupler::RunState::Finished)
       throw cosim::RunError(
