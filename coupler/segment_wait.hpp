@@ -8,9 +8,13 @@ namespace coupler {
 template <class KeepWaiting>
 bool wait_on(boost::interprocess::interprocess_semaphore& sem, KeepWaiting&& keep_waiting, int slice_ms) {
   // The partner often answers within microseconds (a short window, or the other core idle):
-  // a bounded spin saves the futex round trip without burning a core.
-  for (int i = 0; i < 2000; ++i)
+  // a spin bounded by time (20 us, whatever the speed of the machine) saves the futex round trip
+  // without burning a core.
+  constexpr std::int64_t kSpinNs = 20000;
+  const std::int64_t spin_until = monotonic_ns() + kSpinNs;
+  do {
     if (sem.try_wait()) return true;
+  } while (monotonic_ns() < spin_until);
   for (;;) {
     auto until = boost::posix_time::microsec_clock::universal_time() + boost::posix_time::milliseconds(slice_ms);
     try {
