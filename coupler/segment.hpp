@@ -6,8 +6,9 @@
 //   pressure    2 x capacity   Pa, gauge, double buffer: the flume writes one, the DEM reads the other
 //   velocity    2 x capacity x 2  u, v (m/s) of each panel, double buffer: the DEM writes, the flume reads
 //   caisson     2 x 9          the caisson's rigid state beside the velocity buffer of the same index:
-//                              x, y, theta (m, m, rad: its centre of gravity now, rotation since the
-//                              start), u, v, omega (m/s, rad/s), du/dt, dv/dt, domega/dt over the window
+//                              x, y, theta (m, m, rad: displacement of its centre of gravity and
+//                              rotation since the start), u, v, omega (m/s, rad/s), du/dt, dv/dt,
+//                              domega/dt over the window
 // The coordinator swaps buffer indices between windows; nothing is copied.
 //
 // Synchronisation: per side, a `go` semaphore (the window is open) and a `done` semaphore (the

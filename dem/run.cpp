@@ -331,7 +331,7 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
   coupler::Endpoint ep(segment, coupler::Side::Dem, 600.0);
   const double dem_dt = sim.dt(), end = c.real("run.end_time"), tol = 1e-9 * std::max(1.0, end);
   const auto k = std::size_t(cs.caisson);
-  const double theta0 = sim.bodies().theta[k];
+  const double x0 = sim.bodies().x[k], y0 = sim.bodies().y[k], theta0 = sim.bodies().theta[k];
   std::vector<double> own;
   for (const Panel& q : cs.panels) own.insert(own.end(), {q.x, q.y, q.nx, q.ny, q.length});
   long step = 0;
@@ -385,8 +385,8 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
         vel[2 * i] = b.vx[k] - b.omega[k] * ry, vel[2 * i + 1] = b.vy[k] + b.omega[k] * rx;
       }
       const auto st = ep.caisson_out();
-      const double state[coupler::kCaissonValues] = {b.x[k],
-                                                     b.y[k],
+      const double state[coupler::kCaissonValues] = {b.x[k] - x0,
+                                                     b.y[k] - y0,
                                                      b.theta[k] - theta0,
                                                      b.vx[k],
                                                      b.vy[k],

@@ -243,12 +243,29 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
     p_got = p_now;
     std::array<double, 3> vel{0, 0, 0};
     std::vector<double> wn;
+    // The small-displacement check (as for a prescribed motion): the DEM's caisson against the
+    // smallest cell beside it, which the flume's caisson keeps.
+    const CaissonSpec& spec = fl.config().caisson;
+    double cell_min = INFINITY;
+    for (const Panel& q : fl.caisson()->panels()) cell_min = std::min(cell_min, 2 * q.delta);
+    bool warned = false;
     while (auto w = ep.next_window()) {
       const auto t0 = std::chrono::steady_clock::now();
       if (settings.mode == 0) {
         const auto k = ep.caisson_in();
         vel = {k[3], k[4], k[5]};
         fl.set_caisson_motion(vel, {k[6], k[7], k[8]});
+        const double moved = std::hypot(k[0], k[1]), limit = spec.max_displacement * cell_min;
+        if (moved > limit && !warned) {
+          const std::string m = fmt::format(
+              "t = {:.6g} s: the DEM's caisson has moved {:.4g} m ({:.3g} of the smallest cell beside it, {:.4g} "
+              "m), past flume.caisson.max_displacement = {:g}: the flume keeps it in its cells (small "
+              "displacements)",
+              w->t0, moved, moved / cell_min, cell_min, spec.max_displacement);
+          if (spec.stop_on_displacement) throw cosim::RunError(m + " (flume.caisson.stop_on_displacement)");
+          cosim::log_line(kProgram, false, "warning: " + m + "; warned once");
+          warned = true;
+        }
       }
       while (fl.time() < w->t1 - eps) {
         one_step(w->t1);

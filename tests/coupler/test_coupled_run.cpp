@@ -186,6 +186,19 @@ TEST(Faults, PanelMismatchStopsTheRunNamingBothSides) {
   EXPECT_EQ(leftover_segments(pid), 0);
 }
 
+// DESIGN.md section 5: the flume keeps the caisson in its cells, so it checks the DEM's
+// displacement against the smallest cell beside it: the caisson settles 0.65 mm into its springs,
+// past 0.01 of a 0.02 m cell (0.2 mm) within the first 0.02 s; with stop_on_displacement the run
+// stops there, naming the flume and the check.
+TEST(Guards, DisplacementPastTheLimitStopsTheRun) {
+  const Result r = sh(coupler_run("moved",
+                                  "--set run.end_time=0.2 --set flume.caisson.max_displacement=0.01 "
+                                  "--set flume.caisson.stop_on_displacement=true"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("flume failed: t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the DEM's caisson has moved"), std::string::npos) << r.output;
+}
+
 /// Start a 30 s coupled run `name`, wait until its first windows are on disk, do `action` (a shell
 /// command; $pid is the coupler's), wait for the coupler. Output ends with "exit=CODE pid=PID".
 struct Fault {
