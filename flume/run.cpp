@@ -426,9 +426,15 @@ int run_case(const cosim::RunOptions& o) {
   // One step towards `until` (the run's end, or a coupling window's end), cut at output times.
   auto one_step = [&](double until) {
     cosim::check_interrupt();  // Ctrl-C / SIGTERM: unwind, so flume.h5 is flushed
-    double stop = std::min(until, next_fields);
-    if (dt_probes > 0) stop = std::min(stop, next_probes);
-    if (cs && dt_iface > 0 && !coupled) stop = std::min(stop, next_iface);
+    // Coupled, the steps end at the window's end only: a sliver step cut at an output time would
+    // put the moving walls' sources (rate / dt) into the pressure as a spike; the rows are then
+    // written at the first step at or past their time (windows are short).
+    double stop = until;
+    if (!coupled) {
+      stop = std::min(stop, next_fields);
+      if (dt_probes > 0) stop = std::min(stop, next_probes);
+      if (cs && dt_iface > 0) stop = std::min(stop, next_iface);
+    }
     fl.stop_at(stop);
     fl.step();
     const StepLog& s = fl.last();
