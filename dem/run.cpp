@@ -353,7 +353,7 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
     const std::vector<double>& am = c.reals("coupling.added_mass");
     if (am.size() != 3) c.fail("coupling.added_mass", "three values: x, y (kg), rotation (kg m^2)");
     Bodies& bw = sim.scene().bodies;
-    if (settings.mode == 0) {  // one-way: the flume's caisson stands still, its pressures hold no added mass
+    if (settings.mode == 0) {  // two-way only: in one-way the flume's caisson stands still (no added mass)
       bw.added_mx.assign(bw.size(), 0.0), bw.added_my.assign(bw.size(), 0.0), bw.added_inertia.assign(bw.size(), 0.0);
       bw.added_mx[k] = am[0], bw.added_my[k] = am[1], bw.added_inertia[k] = am[2];
       load.added = {am[0], am[1], am[2]};
