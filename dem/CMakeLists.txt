@@ -5,9 +5,9 @@ target_link_libraries(dem_schema PUBLIC cosim_shared)
 add_library(dem_core STATIC
   model.cpp contact_law.cpp neighbor_list.cpp contact_forces.cpp contact_superquadric.cpp gravity.cpp forcing.cpp
   integrate.cpp stability.cpp simulation.cpp scenes.cpp start_overlap.cpp mound.cpp panels.cpp wave_pressure.cpp
-  model_wave.cpp)
+  model_wave.cpp pack.cpp)
 target_include_directories(dem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem_core PRIVATE cosim_flags PUBLIC flume_waves)
+target_link_libraries(dem_core PRIVATE cosim_flags fmt::fmt PUBLIC flume_waves)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(dem_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

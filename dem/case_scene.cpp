@@ -433,11 +433,8 @@ void read_panels(const cosim::Case& c, const cosim::Case* caisson, CaseScene& ou
 
 }  // namespace
 
-CaseScene scene_from_case(const cosim::Case& c) {
-  if (!c.has("dem")) c.fail("dem", "the case has no [dem] section: nothing for the DEM to run");
-  CaseScene out;
-  Scene& s = out.scene;
-  Settings& st = s.settings;
+namespace {
+void read_settings(const cosim::Case& c, Settings& st) {
   st.dt = c.real("dem.dt");
   st.thickness = c.real("dem.thickness");
   const auto& g = c.reals("dem.gravity");
@@ -447,14 +444,33 @@ CaseScene scene_from_case(const cosim::Case& c) {
     st.still_water_level = c.real("dem.water.level"), st.water_density = c.real("dem.water.density");
   st.skin = c.real("dem.skin");
   st.threads = static_cast<int>(c.integer("dem.threads"));
+}
+}  // namespace
+
+Scene laws_from_case(const cosim::Case& c, std::vector<std::string>* kinds) {
+  if (!c.has("dem")) c.fail("dem", "the case has no [dem] section: nothing for the DEM to run");
+  Scene s;
+  read_settings(c, s.settings);
+  std::vector<std::string> k;
+  read_materials(c, s, k);
+  read_pairs(c, s, k);
+  if (kinds) *kinds = k;
+  return s;
+}
+
+int case_material(const cosim::Case& c, const Scene& s, const std::string& key) { return material_of(c, s, key); }
+
+MoundProfile mound_from_case(const cosim::Case& c) { return read_mound_profile(c); }
+
+CaseScene scene_from_case(const cosim::Case& c) {
+  CaseScene out;
+  out.scene = laws_from_case(c);
+  Scene& s = out.scene;
   out.dt_policy = c.text("dem.dt_policy");
   out.dt_safety = c.real("dem.dt_safety");
   out.overlap_warning = c.real("dem.overlap_warning");
   out.initial_overlap_limit = c.real("dem.initial_overlap_limit");
 
-  std::vector<std::string> kinds;
-  read_materials(c, s, kinds);
-  read_pairs(c, s, kinds);
   read_walls(c, s);
   if (c.text("dem.mound.model") == "rigid") out.mound = read_rigid_mound(c, s);
   read_discs(c, s);

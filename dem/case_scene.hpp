@@ -25,5 +25,12 @@ struct CaseScene {
 };
 
 CaseScene scene_from_case(const cosim::Case& c);
+/// The case's settings, materials and pair laws only (no particles, walls or bodies); `kinds`
+/// gets each material's kind.
+Scene laws_from_case(const cosim::Case& c, std::vector<std::string>* kinds = nullptr);
+/// The index of the material named by `key` (c.fail when unknown).
+int case_material(const cosim::Case& c, const Scene& s, const std::string& key);
+/// [dem.mound] as a profile (checked: crest above base).
+MoundProfile mound_from_case(const cosim::Case& c);
 
 }  // namespace dem

@@ -16,6 +16,7 @@
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
+#include "pack.hpp"
 #include "replay.hpp"
 #include "simulation.hpp"
 #include "stability.hpp"
@@ -163,6 +164,21 @@ class Output {
   }
 
   void flush_if_due() { file_.maybe_flush(); }
+
+  /// What `dem pack` measured, as attributes of /pack.
+  void pack_notes(const PackResult& r) {
+    const double zero = 0;
+    file_.write("/pack/porosity", std::span<const double>(&r.porosity, 1), {}, "-");
+    file_.attribute("/pack", "stones", double(r.stones));
+    file_.attribute("/pack", "generated", double(r.generated));
+    file_.attribute("/pack", "fixed", double(r.fixed));
+    file_.attribute("/pack", "energy_per_stone", r.energy_per_stone);
+    file_.attribute("/pack", "rest_threshold", r.rest_threshold);
+    file_.attribute("/pack", "deposit_time", r.deposit_time);
+    file_.attribute("/pack", "settle_time", r.settle_time);
+    file_.attribute("/pack", "highest_above_profile", r.highest_above);
+    file_.attribute("/pack", "at_rest", r.at_rest ? 1.0 : zero);
+  }
 
   /// What a restart needs, for the last state: /restart/time, velocity (N, 3) vx, vy, omega
   /// (half-step), flags (N: 1 fixed, 2 rotation locked), bodies (nb, 6) x, y, theta, vx, vy,
@@ -455,6 +471,55 @@ int run_case(const cosim::RunOptions& o) {
   return cosim::kExitOk;
 }
 
-int pack_case(const cosim::RunOptions&) { throw cosim::RunError("dem pack: mound packing is not built yet"); }
+int pack_case(const cosim::RunOptions& o) {
+  const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
+  PackSpec sp;
+  Scene base = laws_from_case(c);
+  sp.mound = mound_from_case(c);
+  sp.d50 = c.real("dem.pack.d50"), sp.d_min = c.real("dem.pack.d_min"), sp.d_max = c.real("dem.pack.d_max");
+  if (!(sp.d_min <= sp.d50 && sp.d50 <= sp.d_max))
+    c.fail("dem.pack.d50",
+           fmt::format("must lie in [dem.pack.d_min, dem.pack.d_max] = [{}, {}] m", sp.d_min, sp.d_max));
+  sp.lognormal = c.text("dem.pack.grading") == "lognormal", sp.sigma_ln = c.real("dem.pack.sigma");
+  sp.aspect_min = c.real("dem.pack.aspect_min"), sp.aspect_max = c.real("dem.pack.aspect_max");
+  if (sp.aspect_min > sp.aspect_max)
+    c.fail("dem.pack.aspect_min", fmt::format("above dem.pack.aspect_max = {}", sp.aspect_max));
+  sp.n_min = c.real("dem.pack.n_min"), sp.n_max = c.real("dem.pack.n_max");
+  if (sp.n_min > sp.n_max) c.fail("dem.pack.n_min", fmt::format("above dem.pack.n_max = {}", sp.n_max));
+  sp.seed = static_cast<unsigned long>(c.integer("dem.pack.seed"));
+  sp.fixed_layer = c.real("dem.pack.fixed_layer"), sp.rest_energy = c.real("dem.pack.rest_energy");
+  sp.max_time = c.real("dem.pack.max_time"), sp.fill = c.real("dem.pack.fill");
+  sp.material = case_material(c, base, "dem.pack.material");
+  sp.wall_material = case_material(c, base, "dem.pack.wall_material");
+  {  // the time step against the smallest stone on the bed and on another stone
+    CaseScene probe;
+    probe.scene = base;
+    probe.dt_policy = c.text("dem.dt_policy"), probe.dt_safety = c.real("dem.dt_safety");
+    Scene& ps = probe.scene;
+    ps.add_wall(-1, 0, 1, 0, sp.wall_material);
+    ps.add_disc(0, 0.5 * sp.d_min, sp.d_min, sp.material);
+    ps.add_disc(0, 1.5 * sp.d_min, sp.d_min, sp.material);
+    check_time_step(c, probe, o.quiet);
+    base.settings.dt = ps.settings.dt;
+  }
+  PackResult r = pack_mound(base, sp, [&](const std::string& m) { cosim::log_line(kProgram, o.quiet, m); });
+  if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
+    std::filesystem::create_directories(dir);
+  Output out(o.out, c, *r.sim, -1);
+  out.snapshot();
+  out.series(r.sim->contacts().max_overlap_ratio);
+  out.pack_notes(r);
+  out.close();
+  cosim::log_line(kProgram, o.quiet,
+                  fmt::format("pack: wrote {} ({} stones, {} fixed; the bed wall [{:.6g}, {:.6g}, {:.6g}, {:.6g}] "
+                              "restarts its springs when a case gives it at these coordinates)",
+                              o.out, r.stones, r.fixed, r.bed_x0, sp.mound.base_level, r.bed_x1, sp.mound.base_level));
+  if (!r.at_rest)
+    cosim::log_line(kProgram, false,
+                    fmt::format("warning: the pack is not at rest after dem.pack.max_time = {} s: {:.3g} J per free "
+                                "stone, the threshold {:.3g} J",
+                                sp.max_time, r.energy_per_stone, r.rest_threshold));
+  return cosim::kExitOk;
+}
 
 }  // namespace dem

@@ -127,6 +127,37 @@ void declare_dem_keys(Schema& s) {
   s.real("dem.mound.apron", 1.0, "m", Range::non_negative(), "rigid: flat seabed of the foundation beyond each toe.");
   s.text("dem.mound.material", "wall", "rigid: material of the foundation's walls (a dem.material name).");
 
+  s.section("dem.pack",
+            "dem pack CASE: the mound of [dem.mound] as a settled packing of stones (README, DEM section). Stones "
+            "are drawn with an area-equivalent diameter d, aspect b/a and exponent n, deposited under gravity between "
+            "side walls at the toes, fixed in the bottom layer, trimmed to the profile and settled.",
+            false);
+  s.real("dem.pack.d50", 0.0153, "m", Range::positive(),
+         "Median of the grading (area-equivalent diameter; the paper's representative 0.0153 m).");
+  s.real("dem.pack.d_min", 0.0115, "m", Range::positive(), "Smallest stone diameter (default D50 - 25 %).");
+  s.real("dem.pack.d_max", 0.0191, "m", Range::positive(), "Largest stone diameter (default D50 + 25 %).");
+  s.option("dem.pack.grading", "uniform", {"uniform", "lognormal"},
+           "uniform: d uniform in [d_min, d_max]; lognormal: ln d normal about ln d50 with dem.pack.sigma, cut to "
+           "[d_min, d_max].");
+  s.real("dem.pack.sigma", 0.15, "-", Range::positive(), "lognormal: standard deviation of ln d.");
+  s.real("dem.pack.aspect_min", 0.6, "-", Range{0.1, 1.0, false, false}, "Smallest aspect ratio b/a (b <= a).");
+  s.real("dem.pack.aspect_max", 1.0, "-", Range{0.1, 1.0, false, false},
+         "Largest aspect ratio b/a; aspect 1 with n = 2 makes discs (the quick variant).");
+  s.real("dem.pack.n_min", 4.0, "-", Range::closed(2.0, 20.0),
+         "Smallest exponent n (4 and 2 take the fast integer path).");
+  s.real("dem.pack.n_max", 4.0, "-", Range::closed(2.0, 20.0), "Largest exponent n (n uniform in [n_min, n_max]).");
+  s.integer("dem.pack.seed", 1, "-", Range{0, 1e18, false, false}, "Seed of the random stones (same seed: same pack).");
+  s.real("dem.pack.fixed_layer", 0.7, "-", Range::non_negative(),
+         "Stones whose centre lies below base_level + this x d50 after the deposit are fixed (a rough base).");
+  s.real("dem.pack.rest_energy", 1e-5, "-", Range::positive(),
+         "At rest when the kinetic energy per free stone is below this x m50 g d50 (m50 the mass of a d50 stone).");
+  s.real("dem.pack.max_time", 2.0, "s", Range::positive(),
+         "Simulated time each stage (deposit, settling) may take before it stops, at rest or not.");
+  s.real("dem.pack.fill", 1.15, "-", Range::closed(0.5, 3.0),
+         "Stones generated over those that fill the toe-to-toe box to the crest at porosity 0.2.");
+  s.text("dem.pack.material", "rubble", "Material of the stones.");
+  s.text("dem.pack.wall_material", "wall", "Material of the bed and the side walls of the deposit.");
+
   s.section("dem.panels",
             "The caisson's wet surface cut into panels (DESIGN.md section 2), as the flume cuts it: one per cell "
             "face. A replay's file must hold these panels (count, order, lengths; positions within a cell).",

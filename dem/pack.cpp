@@ -1,0 +1,206 @@
+#include "pack.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "superquadric.hpp"
+
+namespace dem {
+
+double profile_height(const MoundProfile& m, double x) {
+  if (x <= m.toe_x0() || x >= m.toe_x1()) return m.base_level;
+  if (x < m.crest_x0) return m.front_slope > 0 ? m.base_level + (x - m.toe_x0()) / m.front_slope : m.crest_level;
+  if (x <= m.crest_x1()) return m.crest_level;
+  return m.back_slope > 0 ? m.base_level + (m.toe_x1() - x) / m.back_slope : m.crest_level;
+}
+
+namespace {
+
+/// Whether (px, py) lies inside particle i.
+bool inside(const Particles& p, std::size_t i, double px, double py) {
+  const double dx = px - p.x[i], dy = py - p.y[i];
+  if (dx * dx + dy * dy > p.radius[i] * p.radius[i]) return false;
+  if (!p.shapes.is_sq(i)) return true;
+  const auto q = static_cast<std::size_t>(p.shapes.of_particle[i]);
+  const double c = std::cos(p.theta[i]), s = std::sin(p.theta[i]);
+  const double u = c * dx + s * dy, v = -s * dx + c * dy;
+  const double n = p.shapes.n[q];
+  return std::pow(std::abs(u) / p.shapes.a[q], n) + std::pow(std::abs(v) / p.shapes.b[q], n) <= 1.0;
+}
+
+/// A free stone's shape and the scene's stones: appended to `s`.
+struct Stone {
+  double x, y, theta, a, b, n;
+  std::uint8_t flags;
+};
+
+std::size_t add_stone(Scene& s, const Stone& t, int mat) {
+  if (t.n == 2.0 && t.a == t.b) return s.add_disc(t.x, t.y, 2 * t.a, mat, t.flags);
+  return s.add_superquadric(t.x, t.y, t.theta, t.a, t.b, t.n, mat, t.flags);
+}
+
+Stone stone_of(const Particles& p, std::size_t i) {
+  Stone t{p.x[i], p.y[i], p.theta[i], p.radius[i], p.radius[i], 2.0, p.flags[i]};
+  if (p.shapes.is_sq(i)) {
+    const auto q = static_cast<std::size_t>(p.shapes.of_particle[i]);
+    t.a = p.shapes.a[q], t.b = p.shapes.b[q], t.n = p.shapes.n[q];
+  }
+  return t;
+}
+
+Scene empty_like(const Scene& base) {
+  Scene s;
+  s.settings = base.settings;
+  s.materials = base.materials;
+  s.laws = base.laws;
+  return s;
+}
+
+double free_energy_per_stone(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  const auto free = std::count_if(p.inv_mass.begin(), p.inv_mass.end(), [](double im) { return im > 0; });
+  return free > 0 ? sim.kinetic_energy() / double(free) : 0.0;
+}
+
+/// Step until the kinetic energy per free stone stays below `threshold` (checked every 1 ms of
+/// simulated time after a minimum of `min_time`) or `max_time` passed. Returns the time run.
+double settle(Simulation& sim, double threshold, double min_time, double max_time) {
+  const double t0 = sim.time(), dt = sim.dt();
+  const long every = std::max(1L, std::lround(1e-3 / dt));
+  for (long k = 1;; ++k) {
+    sim.step();
+    if (k % every) continue;
+    const double t = sim.time() - t0;
+    if (t >= max_time) return t;
+    if (t >= min_time && free_energy_per_stone(sim) < threshold) return t;
+  }
+}
+
+}  // namespace
+
+double trapezoid_porosity(const Particles& p, const MoundProfile& m, double h) {
+  const double x0 = m.toe_x0(), x1 = m.toe_x1();
+  const long nx = std::lround(std::ceil((x1 - x0) / h)), ny = std::lround(std::ceil(m.height() / h));
+  // the particles near each column of cells, by their bounding circles
+  long solid = 0, cells = 0;
+  std::vector<std::size_t> near;
+  for (long ix = 0; ix < nx; ++ix) {
+    const double px = x0 + (ix + 0.5) * h, top = profile_height(m, px);
+    near.clear();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (std::abs(p.x[i] - px) <= p.radius[i]) near.push_back(i);
+    for (long iy = 0; iy < ny; ++iy) {
+      const double py = m.base_level + (iy + 0.5) * h;
+      if (py > top) break;
+      ++cells;
+      for (std::size_t i : near)
+        if (inside(p, i, px, py)) {
+          ++solid;
+          break;
+        }
+    }
+  }
+  return cells ? 1.0 - double(solid) / double(cells) : 0.0;
+}
+
+PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function<void(const std::string&)>& log) {
+  const MoundProfile& m = sp.mound;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  std::mt19937_64 rng(sp.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto draw_d = [&] {
+    if (!sp.lognormal) return sp.d_min + (sp.d_max - sp.d_min) * unit(rng);
+    std::normal_distribution<double> ln(std::log(sp.d50), sp.sigma_ln);
+    for (;;)
+      if (const double d = std::exp(ln(rng)); d >= sp.d_min && d <= sp.d_max) return d;
+  };
+  // Stones: area-equivalent diameter d, A = pi d^2 / 4 = a b k(n) with b = r a.
+  std::vector<Stone> stones;
+  double area_sum = 0, r_max = 0;
+  const double x0 = m.toe_x0(), x1 = m.toe_x1(), width = x1 - x0;
+  const double rho = base.materials[std::size_t(sp.material)].density;
+  const double a50 = std::numbers::pi * sp.d50 * sp.d50 / 4;
+  // stones to fill the toe-to-toe box to the crest at a porosity of 0.2, times `fill`
+  const auto wanted = static_cast<std::size_t>(std::ceil(sp.fill * width * (m.height() + 0.5 * sp.d50) * 0.8 / a50));
+  while (stones.size() < wanted) {
+    const double d = draw_d(), r = sp.aspect_min + (sp.aspect_max - sp.aspect_min) * unit(rng);
+    const double n = sp.n_min + (sp.n_max - sp.n_min) * unit(rng);
+    const double k = sq::area(1.0, 1.0, n), A = std::numbers::pi * d * d / 4;
+    const double a = std::sqrt(A / (k * r)), b = r * a;
+    stones.push_back({0, 0, 2 * std::numbers::pi * unit(rng), a, b, n, 0});
+    area_sum += A;
+    r_max = std::max(r_max, (n == 2.0 && a == b) ? a : sq::bounding_radius(a, b, n));
+  }
+  // lattice above the bed, between the side walls
+  const double pitch = 2.05 * r_max;
+  const auto cols = std::max<long>(1, std::lround(std::floor(width / pitch)));
+  for (std::size_t k = 0; k < stones.size(); ++k) {
+    const long row = long(k) / cols, col = long(k) % cols;
+    const double jitter = 0.02 * pitch * (unit(rng) - 0.5);
+    stones[k].x = x0 + (col + 0.5) * (width / double(cols)) + jitter;
+    stones[k].y = m.base_level + (row + 0.5) * pitch;
+  }
+  const double top = m.base_level + (double(stones.size()) / double(cols) + 1) * pitch;
+  const double m50 = rho * base.settings.thickness * a50, g = std::hypot(base.settings.gx, base.settings.gy);
+  PackResult res;
+  res.generated = stones.size();
+  res.rest_threshold = sp.rest_energy * m50 * g * sp.d50;
+  res.bed_x0 = x0 - 2 * sp.d50, res.bed_x1 = x1 + 2 * sp.d50;
+  log(fmt::format(
+      "pack: {} stones (area-equivalent d {:.4g} .. {:.4g} m, {}; b/a {:.3g} .. {:.3g}; n {:.3g} .. {:.3g}; "
+      "seed {}) on a {}-column lattice of pitch {:.4g} m between x {:.6g} and {:.6g} m, up to y {:.4g} m",
+      stones.size(), sp.d_min, sp.d_max, sp.lognormal ? "log-normal" : "uniform", sp.aspect_min, sp.aspect_max,
+      sp.n_min, sp.n_max, sp.seed, cols, pitch, x0, x1, top));
+
+  // 1. deposit between side walls on the bed
+  Scene s = empty_like(base);
+  s.add_wall(x0, top + pitch, x0, m.base_level, sp.wall_material);
+  s.add_wall(res.bed_x0, m.base_level, res.bed_x1, m.base_level, sp.wall_material);
+  s.add_wall(x1, m.base_level, x1, top + pitch, sp.wall_material);
+  for (const Stone& t : stones) add_stone(s, t, sp.material);
+  auto sim = std::make_unique<Simulation>(std::move(s));
+  const double fall = std::sqrt(2 * (top - m.base_level) / g);
+  res.deposit_time = settle(*sim, res.rest_threshold, fall, sp.max_time);
+  log(fmt::format("pack: deposited in {:.3g} s simulated ({:.3g} s wall), {:.3g} J per stone", res.deposit_time,
+                  seconds(), free_energy_per_stone(*sim)));
+
+  // 2. fix the bottom layer, trim to the profile, take the side walls away, settle again
+  Scene t = empty_like(base);
+  t.add_wall(res.bed_x0, m.base_level, res.bed_x1, m.base_level, sp.wall_material);
+  const Particles& p = sim->particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.y[i] > profile_height(m, p.x[i])) continue;
+    Stone st = stone_of(p, i);
+    if (st.y < m.base_level + sp.fixed_layer * sp.d50) st.flags = kFixed, ++res.fixed;
+    const std::size_t k = add_stone(t, st, sp.material);
+    if (!(st.flags & kFixed))
+      t.particles.vx[k] = p.vx[i], t.particles.vy[k] = p.vy[i], t.particles.omega[k] = p.omega[i];
+  }
+  res.stones = t.particles.size();
+  log(fmt::format("pack: trimmed to the profile: {} stones kept ({} fixed in the bottom layer, centre below {:.4g} m)",
+                  res.stones, res.fixed, m.base_level + sp.fixed_layer * sp.d50));
+  sim = std::make_unique<Simulation>(std::move(t));
+  res.settle_time = settle(*sim, res.rest_threshold, 0.05, sp.max_time);
+  res.energy_per_stone = free_energy_per_stone(*sim);
+  res.at_rest = res.energy_per_stone < res.rest_threshold;
+  const Particles& q = sim->particles();
+  for (std::size_t i = 0; i < q.size(); ++i)
+    res.highest_above = std::max(res.highest_above, q.y[i] - profile_height(m, q.x[i]));
+  res.porosity = trapezoid_porosity(q, m, sp.d50 / 20);
+  log(fmt::format(
+      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone (at rest below "
+      "{:.3g} J){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); highest centre {:.3g} m "
+      "above the profile",
+      res.settle_time, seconds(), res.energy_per_stone, res.rest_threshold,
+      res.at_rest ? "" : ": NOT at rest (raise dem.pack.max_time)", res.porosity, res.highest_above));
+  res.sim = std::move(sim);
+  return res;
+}
+
+}  // namespace dem
