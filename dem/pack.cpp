@@ -67,17 +67,25 @@ double free_energy_per_stone(const Simulation& sim) {
   return free > 0 ? sim.kinetic_energy() / double(free) : 0.0;
 }
 
-/// Step until the kinetic energy per free stone stays below `threshold` (checked every 1 ms of
-/// simulated time after a minimum of `min_time`) or `max_time` passed. Returns the time run.
+/// Step until the kinetic energy per free stone has stayed below `threshold` for kHold seconds
+/// (checked every 1 ms of simulated time, after a minimum of `min_time`) or `max_time` passed.
+/// Returns the time run.
+constexpr double kHold = 0.05;
 double settle(Simulation& sim, double threshold, double min_time, double max_time) {
   const double t0 = sim.time(), dt = sim.dt();
   const long every = std::max(1L, std::lround(1e-3 / dt));
+  double quiet_since = -1;
   for (long k = 1;; ++k) {
     sim.step();
     if (k % every) continue;
     const double t = sim.time() - t0;
     if (t >= max_time) return t;
-    if (t >= min_time && free_energy_per_stone(sim) < threshold) return t;
+    if (free_energy_per_stone(sim) >= threshold) {
+      quiet_since = -1;
+      continue;
+    }
+    if (quiet_since < 0) quiet_since = t;
+    if (t >= min_time && t - quiet_since >= kHold) return t;
   }
 }
 

@@ -1,0 +1,104 @@
+// `dem pack` on a scaled-down mound (tests/dem/pack_small.toml: 0.05 m high, crest 0.2 m, 1:3
+// slopes, about 70 stones kept of 145 deposited) and a run started from its file.
+//   - no stone's centre above the profile by more than the largest stone (d_max 0.0191 m);
+//   - at rest: the kinetic energy per free stone from /restart/velocity and the stones' exact
+//     superquadric areas (A = 4ab G(1+1/n)^2 / G(1+2/n), REFERENCES 6.4) below
+//     dem.pack.rest_energy (1e-5) x m50 g D50;
+//   - the 2-D area porosity in the range 2-D packings of stones reach (0.15-0.30; a single-layer
+//     mound's trimmed surface adds to the 0.15-0.25 of a large one), and within 0.05 of an
+//     independent estimate: 1 - (areas of the stones whose centre lies in the trapezoid) / its area;
+//   - `dem run` from the file (springs and fixed flags restored) stays at rest: every stone
+//     moves less than 2 % of D50 over 0.1 s (measured: 0.12 mm = 0.8 %).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "cosim/h5.hpp"
+#include "dem_cli.hpp"
+
+namespace {
+
+using namespace dem_cli;
+
+const std::string kCase = kSrc + "/tests/dem/pack_small.toml";
+constexpr double kD50 = 0.0153, kDmax = 0.0191, kRho = 2650, kG = 9.81;
+// the profile of pack_small.toml
+constexpr double kBase = 0.0, kCrest = 0.05, kCx0 = 0.1, kCx1 = 0.3, kSlope = 3.0;
+
+double profile(double x) {
+  const double toe0 = kCx0 - kSlope * (kCrest - kBase), toe1 = kCx1 + kSlope * (kCrest - kBase);
+  if (x <= toe0 || x >= toe1) return kBase;
+  if (x < kCx0) return kBase + (x - toe0) / kSlope;
+  if (x <= kCx1) return kCrest;
+  return kBase + (toe1 - x) / kSlope;
+}
+
+double sq_area(double a, double b, double n) {
+  const double g1 = std::tgamma(1 + 1 / n);
+  return 4 * a * b * g1 * g1 / std::tgamma(1 + 2 / n);
+}
+
+std::vector<double> read(const std::string& file, const std::string& set, std::vector<std::uint64_t>* dims = nullptr) {
+  return cosim::h5::read(kOut + "/" + file, set, dims);
+}
+
+TEST(Pack, SmallMoundIsInsideItsProfileAtRestAndPorous) {
+  const Result r = sh(kBin + "/dem pack " + kCase + " --quiet --out " + kOut + "/pack.h5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  check_layout("pack.h5");
+  std::vector<std::uint64_t> dims;
+  const std::vector<double> shape = read("pack.h5", "/particles/shape");
+  const std::vector<double> state = read("pack.h5", "/particles/state", &dims);
+  const std::vector<double> vel = read("pack.h5", "/restart/velocity"), flags = read("pack.h5", "/restart/flags");
+  const std::size_t n = shape.size() / 3, last = (dims[0] - 1) * n * 3;
+  ASSERT_GT(n, 40u);
+  double ke = 0, above = -1, inside_area = 0;
+  long free = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = state[last + 3 * i], y = state[last + 3 * i + 1];
+    const double a = shape[3 * i], b = shape[3 * i + 1], e = shape[3 * i + 2], A = sq_area(a, b, e);
+    above = std::max(above, y - profile(x));
+    if (y >= kBase && y <= profile(x)) inside_area += A;
+    if (static_cast<int>(flags[i]) & 1) continue;
+    ++free;
+    const double m = kRho * A, J = kRho * 4.0 / 3.0 * std::tgamma(1 + 1 / e) * std::tgamma(1 + 3 / e) /
+                                   std::tgamma(1 + 4 / e) * (a * b * b * b + a * a * a * b);
+    ke += 0.5 * m * (vel[3 * i] * vel[3 * i] + vel[3 * i + 1] * vel[3 * i + 1]) +
+          0.5 * J * vel[3 * i + 2] * vel[3 * i + 2];
+  }
+  EXPECT_LT(above, kDmax) << "a stone's centre lies above the profile by more than d_max";
+  const double threshold = 1e-5 * kRho * std::numbers::pi * kD50 * kD50 / 4 * kG * kD50;
+  ASSERT_GT(free, 0);
+  EXPECT_LT(ke / double(free), threshold) << "not at rest";
+  const double porosity = read("pack.h5", "/pack/porosity")[0];
+  const double trapezoid = (kCx1 - kCx0 + kSlope * (kCrest - kBase)) * (kCrest - kBase);
+  const double estimate = 1 - inside_area / trapezoid;
+  std::printf(
+      "stones %zu (%ld free), highest centre %.4g m above the profile, KE per free stone %.3g J (threshold %.3g), "
+      "porosity %.3f (centre estimate %.3f)\n",
+      n, free, above, ke / double(free), threshold, porosity, estimate);
+  EXPECT_GT(porosity, 0.15);
+  EXPECT_LT(porosity, 0.30);
+  EXPECT_NEAR(porosity, estimate, 0.05);
+
+  // a run from the pack stays at rest
+  const Result run = sh(kBin + "/dem run " + kCase + " --quiet --set dem.particles.file=" + kOut + "/pack.h5 --out " +
+                        kOut + "/run.h5");
+  ASSERT_EQ(run.code, 0) << run.output;
+  std::vector<std::uint64_t> rd;
+  const std::vector<double> rs = read("run.h5", "/particles/state", &rd);
+  ASSERT_EQ(rd[1], n);
+  const std::size_t end = (rd[0] - 1) * n * 3;
+  double moved = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    moved = std::max(moved, std::hypot(rs[end + 3 * i] - rs[3 * i], rs[end + 3 * i + 1] - rs[3 * i + 1]));
+  std::printf("run from the pack: largest displacement over 0.1 s %.3g m = %.2f %% of D50\n", moved,
+              100 * moved / kD50);
+  EXPECT_LT(moved, 0.02 * kD50);
+}
+
+}  // namespace
