@@ -41,6 +41,7 @@ struct BadInput {
   std::string case_path{};                                   // instead of the case: another path
   std::string out{};                                         // --out (default {dir}/out.h5, coupler {dir}/run)
   std::string replay{};                                      // dem: --replay FILE.h5
+  std::string command{"run"};                                // dem: run or pack
 };
 
 std::string expand(std::string s, const fs::path& dir) {
@@ -747,6 +748,42 @@ std::vector<BadInput> classes() {
        .sets = {"dem.mound.front_slope=-1"},
        .code = kBad,
        .fragments = {"dem.mound.front_slope = -1.0: out of range, allowed >= 0"}},
+      // -- dem pack: [dem.pack]
+      {.name = "pack_d50_outside_grading",
+       .exe = "dem",
+       .sets = {"dem.pack.d50=0.03"},
+       .code = kBad,
+       .fragments = {"dem.pack.d50 = 0.03: must lie in [dem.pack.d_min, dem.pack.d_max] = [0.0115, 0.0191] m"},
+       .case_path = "{src}/tests/dem/pack_small.toml",
+       .command = "pack"},
+      {.name = "pack_aspect_range_reversed",
+       .exe = "dem",
+       .sets = {"dem.pack.aspect_min=0.9", "dem.pack.aspect_max=0.7"},
+       .code = kBad,
+       .fragments = {"dem.pack.aspect_min = 0.9: above dem.pack.aspect_max = 0.7"},
+       .case_path = "{src}/tests/dem/pack_small.toml",
+       .command = "pack"},
+      {.name = "pack_aspect_above_one",
+       .exe = "dem",
+       .sets = {"dem.pack.aspect_max=1.5"},
+       .code = kBad,
+       .fragments = {"dem.pack.aspect_max = 1.5: out of range"},
+       .case_path = "{src}/tests/dem/pack_small.toml",
+       .command = "pack"},
+      {.name = "pack_exponent_range_reversed",
+       .exe = "dem",
+       .sets = {"dem.pack.n_min=6", "dem.pack.n_max=4"},
+       .code = kBad,
+       .fragments = {"dem.pack.n_min = 6.0: above dem.pack.n_max = 4"},
+       .case_path = "{src}/tests/dem/pack_small.toml",
+       .command = "pack"},
+      {.name = "pack_unknown_material",
+       .exe = "dem",
+       .sets = {"dem.pack.material=granite"},
+       .code = kBad,
+       .fragments = {"dem.pack.material = \"granite\": unknown material (defined: rubble, caisson, wall)"},
+       .case_path = "{src}/tests/dem/pack_small.toml",
+       .command = "pack"},
       // -- dem run --replay FILE.h5 and the caisson's panels
       {.name = "replay_missing_file",
        .exe = "dem",
@@ -919,7 +956,8 @@ TEST_P(BadInputTest, ExitsWithItsCodeAndMessage) {
     write(case_file, expand(b.text, dir));
   }
   const std::string out = b.out.empty() ? (dir / (b.exe == "coupler" ? "run" : "out.h5")).string() : expand(b.out, dir);
-  std::string cmd = kBin + "/" + b.exe + " run " + shell_quoted(case_file) + " --quiet --out " + shell_quoted(out);
+  std::string cmd =
+      kBin + "/" + b.exe + " " + b.command + " " + shell_quoted(case_file) + " --quiet --out " + shell_quoted(out);
   if (!b.base.empty()) cmd += " --set run.end_time=0.001";  // written cases set their own
   for (const auto& s : b.sets) cmd += " --set " + shell_quoted(expand(s, dir));
   if (!b.replay.empty()) cmd += " --replay " + shell_quoted(expand(b.replay, dir));
