@@ -67,27 +67,31 @@ double free_energy_per_stone(const Simulation& sim) {
   return free > 0 ? sim.kinetic_energy() / double(free) : 0.0;
 }
 
-/// Step until the kinetic energy per free stone has stayed below `threshold` for kHold seconds
-/// (checked every 1 ms of simulated time, after a minimum of `min_time`) or `max_time` passed.
-/// Returns the time run.
-constexpr double kHold = 0.05;
-double settle(Simulation& sim, double threshold, double min_time, double max_time) {
+/// Step until the kinetic energy per free stone, averaged over a window of `hold` seconds (one
+/// value per 1 ms of simulated time; hold 0: one value), is below `threshold`, after a minimum
+/// of `min_time`, or `max_time` passed. Returns the time run.
+double settle(Simulation& sim, double threshold, double min_time, double max_time, double hold) {
   const double t0 = sim.time(), dt = sim.dt();
   const long every = std::max(1L, std::lround(1e-3 / dt));
-  double quiet_since = -1;
+  const long window = std::max(1L, std::lround(hold / 1e-3));
+  double sum = 0;
+  long count = 0;
   for (long k = 1;; ++k) {
     sim.step();
     if (k % every) continue;
     const double t = sim.time() - t0;
     if (t >= max_time) return t;
-    if (free_energy_per_stone(sim) >= threshold) {
-      quiet_since = -1;
-      continue;
-    }
-    if (quiet_since < 0) quiet_since = t;
-    if (t >= min_time && t - quiet_since >= kHold) return t;
+    sum += free_energy_per_stone(sim), ++count;
+    if (count < window) continue;
+    if (t >= min_time && sum / double(count) < threshold) return t;
+    sum = 0, count = 0;
   }
 }
+
+/// The deposit ends when the kinetic energy per stone first falls below this x the rest threshold
+/// (what is above the profile goes; the rest settles again); the pack is at rest when its mean over
+/// kHold seconds is below the threshold.
+constexpr double kDepositFactor = 10.0, kHold = 0.05;
 
 }  // namespace
 
@@ -174,7 +178,7 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
   for (const Stone& t : stones) add_stone(s, t, sp.material);
   auto sim = std::make_unique<Simulation>(std::move(s));
   const double fall = std::sqrt(2 * (top - m.base_level) / g);
-  res.deposit_time = settle(*sim, res.rest_threshold, fall, sp.max_time);
+  res.deposit_time = settle(*sim, kDepositFactor * res.rest_threshold, fall, sp.max_time, 0.0);
   log(fmt::format("pack: deposited in {:.3g} s simulated ({:.3g} s wall), {:.3g} J per stone", res.deposit_time,
                   seconds(), free_energy_per_stone(*sim)));
 
@@ -194,7 +198,7 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
   log(fmt::format("pack: trimmed to the profile: {} stones kept ({} fixed in the bottom layer, centre below {:.4g} m)",
                   res.stones, res.fixed, m.base_level + sp.fixed_layer * sp.d50));
   sim = std::make_unique<Simulation>(std::move(t));
-  res.settle_time = settle(*sim, res.rest_threshold, 0.05, sp.max_time);
+  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold);
   res.energy_per_stone = free_energy_per_stone(*sim);
   res.at_rest = res.energy_per_stone < res.rest_threshold;
   const Particles& q = sim->particles();

@@ -3,7 +3,7 @@
 //   1. stones drawn from the grading (area-equivalent diameter d, uniform or log-normal between
 //      d_min and d_max), aspect b/a and exponent n (uniform in their ranges), a random angle;
 //   2. placed on a lattice above the bed between two side walls at the mound's toes, deposited
-//      under gravity with the case's contact law and dem.dt until at rest;
+//      under gravity with the case's contact law and dem.dt until nearly at rest (10 x the threshold);
 //   3. stones whose centre lies below base_level + fixed_layer D50 are fixed (a rough base);
 //   4. trimmed to the profile (stones whose centre lies above it are removed), the side walls
 //      removed, settled again until the kinetic energy per free stone is below

@@ -8,7 +8,7 @@
 //     mound's trimmed surface adds to the 0.15-0.25 of a large one), and within 0.05 of an
 //     independent estimate: 1 - (areas of the stones whose centre lies in the trapezoid) / its area;
 //   - `dem run` from the file (springs and fixed flags restored) stays at rest: every stone
-//     moves less than 2 % of D50 over 0.1 s (measured: 0.12 mm = 0.8 %).
+//     moves less than 2 % of D50 over 0.1 s (measured: 0.035 mm = 0.23 %).
 #include <gtest/gtest.h>
 
 #include <algorithm>
