@@ -77,7 +77,7 @@ def main():
     if case:
         xs, ys = mound_profile(case)
         ax.plot(xs, ys, "b-", lw=1, label="profile [dem.mound]")
-        ax.legend(loc="upper right")
+        ax.legend(loc="lower center", fontsize=8)
     ax.set_title(title)
     ax.set_aspect("equal")
     ax.autoscale_view()
