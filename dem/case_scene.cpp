@@ -157,6 +157,35 @@ void read_dem_h5(const std::string& file, Scene& s) {
   }
 }
 
+/// The bodies' poses and velocities of /restart/bodies (x, y, theta, vx, vy, omega per body) when
+/// the file holds as many bodies as the case (a `dem pack` with its settled caisson): the case's
+/// bodies move there rigidly, members and all. Returns the moves (old and new pose) per body.
+struct BodyMove {
+  double x0, y0, th0, x1, y1, th1;
+};
+std::vector<BodyMove> restore_bodies(const std::string& file, Scene& s) {
+  namespace h5 = cosim::h5;
+  std::vector<BodyMove> moves;
+  if (!h5::exists(file, "/restart/bodies")) return moves;
+  const std::vector<double> rows = h5::read(file, "/restart/bodies", nullptr);
+  Bodies& B = s.bodies;
+  if (B.size() == 0 || rows.size() != 6 * B.size()) return moves;
+  Particles& p = s.particles;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    const double* r = &rows[6 * k];
+    moves.push_back({B.x[k], B.y[k], B.theta[k], r[0], r[1], r[2]});
+    B.x[k] = r[0], B.y[k] = r[1], B.theta[k] = r[2], B.vx[k] = r[3], B.vy[k] = r[4];
+    B.omega[k] = B.lock_rotation[k] ? 0.0 : r[5];
+    const double c = std::cos(B.theta[k]), sn = std::sin(B.theta[k]);
+    for (int m = B.first_member[k]; m < B.first_member[k] + B.member_count[k]; ++m) {
+      const double rx = c * B.member_dx[m] - sn * B.member_dy[m], ry = sn * B.member_dx[m] + c * B.member_dy[m];
+      p.x[m] = B.x[k] + rx, p.y[m] = B.y[k] + ry, p.theta[m] = B.theta[k] + B.member_dtheta[m];
+      p.vx[m] = B.vx[k] - B.omega[k] * ry, p.vy[m] = B.vy[k] + B.omega[k] * rx, p.omega[m] = B.omega[k];
+    }
+  }
+  return moves;
+}
+
 /// A dem.h5 to start from: named *.h5, or a file of any name that starts with the HDF5 signature.
 bool hdf5_named_or_signed(const std::string& file) {
   if (file.size() > 3 && file.substr(file.size() - 3) == ".h5") return true;
@@ -488,9 +517,30 @@ CaseScene scene_from_case(const cosim::Case& c) {
       caisson_item = k;
     }
   }
+  std::vector<BodyMove> moves;
+  if (c.has("dem.particles") && s.restarted > 0) {
+    try {
+      moves = restore_bodies(c.path_of("dem.particles.file"), s);
+    } catch (const cosim::InputError& e) {
+      c.fail("dem.particles.file", e.what());
+    }
+  }
   if (out.caisson >= 0) {
     const cosim::Case b = c.item("dem.body", caisson_item);
     read_panels(c, &b, out);
+    if (!moves.empty()) {  // the panels go with the caisson to its settled pose
+      const BodyMove& mv = moves[std::size_t(out.caisson)];
+      const double dth = mv.th1 - mv.th0, cs = std::cos(dth), sn = std::sin(dth);
+      for (Panel& q : out.panels) {
+        const double rx = q.x - mv.x0, ry = q.y - mv.y0, nx = q.nx;
+        q.x = mv.x1 + cs * rx - sn * ry, q.y = mv.y1 + sn * rx + cs * ry;
+        q.nx = cs * nx - sn * q.ny, q.ny = sn * nx + cs * q.ny;
+      }
+      out.notes.push_back(fmt::format(
+          "the caisson starts from its settled pose in {}: centre of gravity x {:.6g}, y "
+          "{:.6g} m, theta {:.3g} rad ({:+.3g} mm, {:+.3g} mm from the case's)",
+          c.text("dem.particles.file"), mv.x1, mv.y1, mv.th1, 1e3 * (mv.x1 - mv.x0), 1e3 * (mv.y1 - mv.y0)));
+    }
     if (c.has("dem.model_wave")) read_model_wave(c, b, out);
   } else if (c.has("dem.model_wave")) {
     c.fail("dem.model_wave", "needs a [[dem.body]] with role = \"caisson\"");

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <random>
 
+#include "panels.hpp"
+#include "scenes.hpp"
 #include "superquadric.hpp"
 
 namespace dem {
@@ -69,8 +71,8 @@ double free_energy_per_stone(const Simulation& sim) {
 
 /// Step until the kinetic energy per free stone, averaged over a window of `hold` seconds (one
 /// value per 1 ms of simulated time; hold 0: one value), is below `threshold`, after a minimum
-/// of `min_time`, or `max_time` passed. Returns the time run.
-double settle(Simulation& sim, double threshold, double min_time, double max_time, double hold) {
+/// of `min_time`, or `max_time` passed. Returns the time run; `rested` says whether it got there.
+double settle(Simulation& sim, double threshold, double min_time, double max_time, double hold, bool& rested) {
   const double t0 = sim.time(), dt = sim.dt();
   const long every = std::max(1L, std::lround(1e-3 / dt));
   const long window = std::max(1L, std::lround(hold / 1e-3));
@@ -80,10 +82,11 @@ double settle(Simulation& sim, double threshold, double min_time, double max_tim
     sim.step();
     if (k % every) continue;
     const double t = sim.time() - t0;
+    rested = false;
     if (t >= max_time) return t;
     sum += free_energy_per_stone(sim), ++count;
     if (count < window) continue;
-    if (t >= min_time && sum / double(count) < threshold) return t;
+    if (t >= min_time && sum / double(count) < threshold) return rested = true, t;
     sum = 0, count = 0;
   }
 }
@@ -92,6 +95,37 @@ double settle(Simulation& sim, double threshold, double min_time, double max_tim
 /// (what is above the profile goes; the rest settles again); the pack is at rest when its mean over
 /// kHold seconds is below the threshold.
 constexpr double kDepositFactor = 10.0, kHold = 0.05;
+
+/// The caisson's base on the highest bounding circle of the stones under it.
+void place_caisson(Scene& t, const PackSpec& sp, PackResult& res, const std::function<void(const std::string&)>& log) {
+  const PackCaisson& c = sp.caisson;
+  const Particles& p = t.particles;
+  double y0 = sp.mound.crest_level;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.x[i] + p.radius[i] > c.x0 && p.x[i] - p.radius[i] < c.x0 + c.width) y0 = std::max(y0, p.y[i] + p.radius[i]);
+  const double cx = c.x0 + 0.5 * c.width + c.cog_dx, cy = y0 + 0.5 * c.height + c.cog_dy;
+  const double inertia = c.inertia > 0 ? c.inertia : c.mass * (c.width * c.width + c.height * c.height) / 12;
+  res.caisson =
+      add_rectangle_body(t, c.name, c.x0, y0, c.width, c.height, c.diameter, c.material, c.mass, cx, cy, inertia);
+  res.caisson_y0 = y0;
+  log(fmt::format("pack: caisson '{}' ({} kg) set with its base at y {:.5g} m (the highest stone under it)", c.name,
+                  c.mass, y0));
+}
+
+/// Still water on the caisson's panels: p = rho_w g (level - y) below the level, 0 above, at the
+/// panels' centres where the caisson was set (it moves by millimetres while it settles).
+PanelLoad still_water_panels(const Simulation& sim, const PackCaisson& c, const PackResult& res) {
+  std::vector<double> px, py;
+  rectangle_outline(c.x0, res.caisson_y0, c.width, c.height, px, py);
+  const std::vector<Panel> panels = cut_outline(px, py, c.edges, c.panel_dx, c.panel_dy);
+  PanelLoad load = attach_panels(sim.bodies(), res.caisson, panels);
+  const Settings& st = sim.scene().settings;
+  const double rho_g = st.water_density * std::hypot(st.gx, st.gy);
+  const std::size_t k = static_cast<std::size_t>(res.caisson);
+  for (std::size_t j = 0; j < load.pressure.size(); ++j)
+    load.pressure[j] = std::max(0.0, rho_g * (st.still_water_level - (sim.bodies().y[k] + load.dy[j])));
+  return load;
+}
 
 }  // namespace
 
@@ -105,7 +139,7 @@ double trapezoid_porosity(const Particles& p, const MoundProfile& m, double h) {
     const double px = x0 + (ix + 0.5) * h, top = profile_height(m, px);
     near.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (std::abs(p.x[i] - px) <= p.radius[i]) near.push_back(i);
+      if (p.body[i] < 0 && std::abs(p.x[i] - px) <= p.radius[i]) near.push_back(i);
     for (long iy = 0; iy < ny; ++iy) {
       const double py = m.base_level + (iy + 0.5) * h;
       if (py > top) break;
@@ -178,7 +212,7 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
   for (const Stone& t : stones) add_stone(s, t, sp.material);
   auto sim = std::make_unique<Simulation>(std::move(s));
   const double fall = std::sqrt(2 * (top - m.base_level) / g);
-  res.deposit_time = settle(*sim, kDepositFactor * res.rest_threshold, fall, sp.max_time, 0.0);
+  res.deposit_time = settle(*sim, kDepositFactor * res.rest_threshold, fall, sp.max_time, 0.0, res.at_rest);
   log(fmt::format("pack: deposited in {:.3g} s simulated ({:.3g} s wall), {:.3g} J per stone", res.deposit_time,
                   seconds(), free_energy_per_stone(*sim)));
 
@@ -197,17 +231,20 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
   res.stones = t.particles.size();
   log(fmt::format("pack: trimmed to the profile: {} stones kept ({} fixed in the bottom layer, centre below {:.4g} m)",
                   res.stones, res.fixed, m.base_level + sp.fixed_layer * sp.d50));
+  if (sp.caisson.present) place_caisson(t, sp, res, log);
   sim = std::make_unique<Simulation>(std::move(t));
-  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold);
+  if (res.caisson >= 0 && std::isfinite(base.settings.still_water_level))
+    sim->panel_load() = still_water_panels(*sim, sp.caisson, res);
+  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold, res.at_rest);
   res.energy_per_stone = free_energy_per_stone(*sim);
-  res.at_rest = res.energy_per_stone < res.rest_threshold;
   const Particles& q = sim->particles();
   for (std::size_t i = 0; i < q.size(); ++i)
-    res.highest_above = std::max(res.highest_above, q.y[i] - profile_height(m, q.x[i]));
+    if (q.body[i] < 0) res.highest_above = std::max(res.highest_above, q.y[i] - profile_height(m, q.x[i]));
   res.porosity = trapezoid_porosity(q, m, sp.d50 / 20);
   log(fmt::format(
-      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone (at rest below "
-      "{:.3g} J){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); highest centre {:.3g} m "
+      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone at the end (at rest: a mean "
+      "below {:.3g} J over 0.05 s){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); highest centre "
+      "{:.3g} m "
       "above the profile",
       res.settle_time, seconds(), res.energy_per_stone, res.rest_threshold,
       res.at_rest ? "" : ": NOT at rest (raise dem.pack.max_time)", res.porosity, res.highest_above));

@@ -15,12 +15,25 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model.hpp"
 #include "mound.hpp"
 #include "simulation.hpp"
 
 namespace dem {
+
+/// The caisson to set on the packed mound (a [[dem.body]] rectangle with role = "caisson").
+struct PackCaisson {
+  bool present = false;
+  std::string name = "caisson";
+  double x0 = 0, width = 0.4, height = 0.4, diameter = 0.02, mass = 280;  // m, kg per thickness
+  double cog_dx = 0, cog_dy = 0;  // m: the centre of gravity from the rectangle's centre
+  double inertia = 0;             // kg m^2 (0: m (B^2 + H^2) / 12)
+  int material = 0;
+  std::vector<int> edges{0, 1, 2, 3};  // wet edges of the rectangle outline (panels.hpp)
+  double panel_dx = 0.02, panel_dy = 0.02;
+};
 
 struct PackSpec {
   MoundProfile mound;
@@ -39,6 +52,7 @@ struct PackSpec {
   double fill = 1.15;         // stones generated / stones estimated to fill the toe-to-toe box to the crest
   int material = 0;           // stones' material
   int wall_material = 0;      // side walls' and bed's material
+  PackCaisson caisson;        // set on the trimmed mound before the last settling
 };
 
 struct PackResult {
@@ -51,6 +65,8 @@ struct PackResult {
   double highest_above = 0;                  // m: the largest height of a stone's centre above the profile
   bool at_rest = false;
   double bed_x0 = 0, bed_x1 = 0;  // the bed wall's ends at base_level
+  int caisson = -1;               // its body index in sim, -1: none
+  double caisson_y0 = 0;          // m: where its base was set
 };
 
 /// Pack the mound. `base` holds settings, materials and laws (its particles and walls are not used).

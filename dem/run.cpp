@@ -178,6 +178,7 @@ class Output {
     file_.attribute("/pack", "settle_time", r.settle_time);
     file_.attribute("/pack", "highest_above_profile", r.highest_above);
     file_.attribute("/pack", "at_rest", r.at_rest ? 1.0 : zero);
+    if (r.caisson >= 0) file_.write("/pack/caisson_y0", std::span<const double>(&r.caisson_y0, 1), {}, "m");
   }
 
   /// What a restart needs, for the last state: /restart/time, velocity (N, 3) vx, vy, omega
@@ -491,6 +492,28 @@ int pack_case(const cosim::RunOptions& o) {
   sp.max_time = c.real("dem.pack.max_time"), sp.fill = c.real("dem.pack.fill");
   sp.material = case_material(c, base, "dem.pack.material");
   sp.wall_material = case_material(c, base, "dem.pack.wall_material");
+  for (std::size_t k = 0; k < c.count("dem.body"); ++k) {
+    const cosim::Case b = c.item("dem.body", k);
+    if (b.text("role") != "caisson") continue;
+    if (c.count("dem.body") > 1)
+      b.fail("role", "dem pack sets the caisson on the mound: give it as the only [[dem.body]]");
+    if (b.text("shape") != "rectangle") b.fail("shape", "dem pack sets a rectangle caisson (x0, width, height)");
+    PackCaisson& pc = sp.caisson;
+    pc.present = true, pc.name = b.text("name"), pc.x0 = b.real("x0"), pc.width = b.real("width");
+    pc.height = b.real("height"), pc.diameter = b.real("diameter"), pc.mass = b.real("mass");
+    pc.material = case_material(b, base, "material");
+    if (b.has("cog")) {
+      if (b.reals("cog").size() != 2) b.fail("cog", "give [x, y]");
+      pc.cog_dx = b.reals("cog")[0] - (pc.x0 + 0.5 * pc.width);
+      pc.cog_dy = b.reals("cog")[1] - (b.real("y0") + 0.5 * pc.height);
+    }
+    if (b.has("inertia")) pc.inertia = b.real("inertia");
+    pc.edges.clear();
+    for (double e : c.reals("dem.panels.edges")) pc.edges.push_back(static_cast<int>(e));
+    if (c.has("dem.panels.outline"))
+      c.fail("dem.panels.outline", "dem pack cuts the rectangle caisson's panels: leave it out");
+    pc.panel_dx = c.real("dem.panels.dx"), pc.panel_dy = c.real("dem.panels.dy");
+  }
   {  // the time step against the smallest stone on the bed and on another stone
     CaseScene probe;
     probe.scene = base;
@@ -505,7 +528,7 @@ int pack_case(const cosim::RunOptions& o) {
   PackResult r = pack_mound(base, sp, [&](const std::string& m) { cosim::log_line(kProgram, o.quiet, m); });
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
-  Output out(o.out, c, *r.sim, -1);
+  Output out(o.out, c, *r.sim, r.caisson);
   out.snapshot();
   out.series(r.sim->contacts().max_overlap_ratio);
   out.pack_notes(r);
@@ -514,6 +537,17 @@ int pack_case(const cosim::RunOptions& o) {
                   fmt::format("pack: wrote {} ({} stones, {} fixed; the bed wall [{:.6g}, {:.6g}, {:.6g}, {:.6g}] "
                               "restarts its springs when a case gives it at these coordinates)",
                               o.out, r.stones, r.fixed, r.bed_x0, sp.mound.base_level, r.bed_x1, sp.mound.base_level));
+  if (r.caisson >= 0) {
+    const Bodies& b = r.sim->bodies();
+    const auto k = std::size_t(r.caisson);
+    cosim::log_line(kProgram, o.quiet,
+                    fmt::format("pack: caisson settled at x {:.6g}, y {:.6g} m, theta {:.3g} rad (centre of gravity; "
+                                "set at y {:.6g}, settled by {:.3g} mm{}): later runs from this file start there",
+                                b.x[k], b.y[k], b.theta[k], r.caisson_y0 + 0.5 * sp.caisson.height + sp.caisson.cog_dy,
+                                1e3 * (r.caisson_y0 + 0.5 * sp.caisson.height + sp.caisson.cog_dy - b.y[k]),
+                                std::isfinite(base.settings.still_water_level) ? ", under its weight and still water"
+                                                                               : ", under its weight"));
+  }
   if (!r.at_rest)
     cosim::log_line(kProgram, false,
                     fmt::format("warning: the pack is not at rest after dem.pack.max_time = {} s: {:.3g} J per free "

@@ -101,4 +101,38 @@ TEST(Pack, SmallMoundIsInsideItsProfileAtRestAndPorous) {
   EXPECT_LT(moved, 0.02 * kD50);
 }
 
+// The caisson of pack_small_caisson.toml (0.1 m x 0.1 m, 17.5 kg per metre) set on the trimmed
+// mound and settled with it under its weight and still water at y = 0.12 m. The panel force of
+// the still water on a rectangle with its base at y0 (where it was set, /pack/caisson_y0) is the buoyancy Fy = rho_w g
+// B (level - y0) (the sides' forces cancel; the panels' midpoint rule is exact for a linear pressure): within 0.1 %
+// (the caisson's tilt turns the panels by a few mrad, cos 0.03 = 0.9996). A run from the file starts at the settled
+// pose
+// (/caisson/position counts from it) and stays there: under 1 mm and 5 mrad over 0.1 s
+// (measured 0.2 mm, 1.9 mrad: the caisson-stone springs restart at zero).
+TEST(Pack, CaissonSettlesOnThePackAndRunsStartFromItsPose) {
+  const std::string c = kSrc + "/tests/dem/pack_small_caisson.toml";
+  const Result r = sh(kBin + "/dem pack " + c + " --out " + kOut + "/packc.h5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  check_layout("packc.h5");
+  const double y0 = read("packc.h5", "/pack/caisson_y0")[0];
+  std::vector<std::uint64_t> dims;
+  const std::vector<double> f = read("packc.h5", "/caisson/force", &dims);
+  const double fy = f[f.size() - 2], buoyancy = 1000 * kG * 0.1 * (0.12 - y0);
+  std::printf("caisson set at y0 %.5g m; still-water force Fy %.4f N, rho g B (level - y0) %.4f N\n", y0, fy, buoyancy);
+  EXPECT_NEAR(fy, buoyancy, 1e-3 * buoyancy);
+  const std::vector<double> bodies = read("packc.h5", "/restart/bodies");
+  ASSERT_EQ(bodies.size(), 6u);
+
+  const Result run =
+      sh(kBin + "/dem run " + c + " --set dem.particles.file=" + kOut + "/packc.h5 --out " + kOut + "/runc.h5");
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("the caisson starts from its settled pose"), std::string::npos) << run.output;
+  const std::vector<double> pos = read("runc.h5", "/caisson/position");
+  const std::size_t last = pos.size() - 3;
+  const double moved = std::hypot(pos[last], pos[last + 1]), turned = std::abs(pos[last + 2]);
+  std::printf("run from the pack: caisson moved %.3g mm, turned %.3g mrad over 0.1 s\n", 1e3 * moved, 1e3 * turned);
+  EXPECT_LT(moved, 1e-3);
+  EXPECT_LT(turned, 5e-3);
+}
+
 }  // namespace
