@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cosim/columns.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "model_wave.hpp"
@@ -268,28 +269,15 @@ void read_walls(const cosim::Case& c, Scene& s) {
   }
 }
 
-/// A force history CSV: header t,Fx,Fy,M; '#' comments.
+/// A force history CSV: header t,Fx,Fy,M; '#' comments (cosim::read_columns).
 void read_force_file(const cosim::Case& b, const std::string& path, ForceHistory& f) {
-  std::ifstream in(path);
-  if (!in) b.fail("force_file", "cannot open " + path);
-  std::string line;
-  bool header = false;
-  for (int no = 1; std::getline(in, line); ++no) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      if (line.rfind("t,Fx,Fy,M", 0) != 0)
-        b.fail("force_file", path + ":" + std::to_string(no) + ": expected the header t,Fx,Fy,M");
-      continue;
-    }
-    const std::string row = line;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ss(line);
-    double t, fx, fy, m;
-    if (!(ss >> t >> fx >> fy >> m) || !(ss >> std::ws).eof())
-      b.fail("force_file", path + ":" + std::to_string(no) + ": expected four numbers t,Fx,Fy,M, found '" + row + "'");
-    f.t.push_back(t), f.hx.push_back(fx), f.hy.push_back(fy), f.hm.push_back(m);
+  std::vector<std::vector<double>> rows;
+  try {
+    rows = cosim::read_columns(path, "t,Fx,Fy,M", 4);
+  } catch (const std::invalid_argument& e) {
+    b.fail("force_file", e.what());
   }
+  for (const auto& r : rows) f.t.push_back(r[0]), f.hx.push_back(r[1]), f.hy.push_back(r[2]), f.hm.push_back(r[3]);
 }
 
 void set_history(const cosim::Case& b, const std::vector<std::vector<double>>& rows, ForceHistory& f) {

@@ -235,6 +235,7 @@ Config config_from_case(const cosim::Case& c) {
       } catch (const std::invalid_argument& e) {
         k.fail("file", e.what());
       }
+      if (rows.empty()) k.fail("file", k.path_of("file") + ": no rows t,u,v,omega");
       for (std::size_t r = 0; r < rows.size(); ++r) {
         if (r > 0 && !(rows[r][0] > rows[r - 1][0]))
           k.fail("file", fmt::format("{}: row {}: t = {:g} s does not follow {:g} s: times must increase",

@@ -7,6 +7,13 @@
 
 namespace cosim {
 
+namespace {
+std::string count_word(std::size_t n) {
+  static const char* words[] = {"zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
+  return n < 10 ? words[n] : std::to_string(n);
+}
+}  // namespace
+
 std::vector<std::vector<double>> read_columns(const std::string& path, const std::string& header, std::size_t columns) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot open " + path);
@@ -30,11 +37,10 @@ std::vector<std::vector<double>> read_columns(const std::string& path, const std
     bool ok = true;
     for (double& v : r) ok = ok && static_cast<bool>(ss >> v);
     if (!ok || !(ss >> std::ws).eof())
-      throw std::invalid_argument(where + "expected " + std::to_string(columns) + " numbers " + header + ", found '" +
+      throw std::invalid_argument(where + "expected " + count_word(columns) + " numbers " + header + ", found '" +
                                   line + "'");
     rows.push_back(std::move(r));
   }
-  if (rows.empty()) throw std::invalid_argument(path + ": no rows of " + header);
   return rows;
 }
 
