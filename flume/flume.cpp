@@ -427,14 +427,16 @@ void Flume::predict(double dt) {
         t->add(*this, au_rest_, av_rest_);
       else
         t->add(*this, au_, av_);
-    for (std::size_t k = 0; k < au_.size(); ++k) au_[k] += au_rest_[k];
-    for (std::size_t k = 0; k < av_.size(); ++k) av_[k] += av_rest_[k];
   }
+  // the clear-water predictor everywhere (with porous zones the two parts summed here); the
+  // faces in the pores are then redone from it (Porous::predict)
+  const double* ru = porous_ ? au_rest_.data() : nullptr;
+  const double* rv = porous_ ? av_rest_.data() : nullptr;
   for_span(long(f_.u.size()), cells, [&](long k0, long k1) {
-    for (long k = k0; k < k1; ++k) f_.u[k] += dt * au_[k];
+    for (long k = k0; k < k1; ++k) f_.u[k] += dt * (au_[k] + (ru ? ru[k] : 0.0));
   });
   for_span(long(f_.v.size()), cells, [&](long k0, long k1) {
-    for (long k = k0; k < k1; ++k) f_.v[k] += dt * av_[k];
+    for (long k = k0; k < k1; ++k) f_.v[k] += dt * (av_[k] + (rv ? rv[k] : 0.0));
   });
   if (porous_) {
     porous_->predict(f_.u, au_rest_, dt, true);
