@@ -78,8 +78,9 @@ void read_single_superquadrics(const cosim::Case& c, Scene& s);
 
 /// The free and fixed discs (not body members) of the last /particles snapshot of a dem.h5, with
 /// their materials (by name) and, when the file has them, /restart velocities and flags.
-/// Errors name the file; read_discs adds the key and the case line.
-void read_dem_h5(const std::string& file, Scene& s) {
+/// Errors name the file; read_discs adds the key and the case line. Returns the scene's index of
+/// each of the file's particles (-1 for body members: bodies come from [[dem.body]]).
+std::vector<long> read_dem_h5(const std::string& file, Scene& s) {
   namespace h5 = cosim::h5;
   auto bad = [&](const std::string& what) { throw cosim::InputError(file + ": " + what); };
   std::vector<std::uint64_t> shape_dims, state_dims;
@@ -133,9 +134,55 @@ void read_dem_h5(const std::string& file, Scene& s) {
       if (!(fl & kLockRotation)) s.particles.omega[k] = vel[3 * i + 2];
     }
   }
-  // Tangential springs between these discs, and against walls that the case defines at the same
-  // coordinates; those with body members restart at zero.
+  return index;
+}
+
+/// The bodies' poses and velocities of /restart/bodies (x, y, theta, vx, vy, omega per body) when
+/// the file holds as many bodies as the case (a `dem pack` with its settled caisson): the case's
+/// bodies move there rigidly, members and all. Returns the moves (old and new pose) per body.
+struct BodyMove {
+  double x0, y0, th0, x1, y1, th1;
+};
+/// The file's members of body k, in file order, take the scene's members of body k when their
+/// counts agree (`index`, file -> scene, gets them), so their springs are restored too.
+std::vector<BodyMove> restore_bodies(const std::string& file, Scene& s, std::vector<long>& index) {
+  namespace h5 = cosim::h5;
+  std::vector<BodyMove> moves;
+  if (!h5::exists(file, "/restart/bodies")) return moves;
+  const std::vector<double> rows = h5::read(file, "/restart/bodies", nullptr);
+  Bodies& B = s.bodies;
+  if (B.size() == 0 || rows.size() != 6 * B.size()) return moves;
+  const std::vector<double> body = h5::read(file, "/particles/body", nullptr);
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < body.size() && i < index.size(); ++i)
+      if (body[i] == double(k)) members.push_back(i);
+    if (members.size() != std::size_t(B.member_count[k])) continue;
+    for (std::size_t m = 0; m < members.size(); ++m) index[members[m]] = B.first_member[k] + long(m);
+  }
+  Particles& p = s.particles;
+  for (std::size_t k = 0; k < B.size(); ++k) {
+    const double* r = &rows[6 * k];
+    moves.push_back({B.x[k], B.y[k], B.theta[k], r[0], r[1], r[2]});
+    B.x[k] = r[0], B.y[k] = r[1], B.theta[k] = r[2], B.vx[k] = r[3], B.vy[k] = r[4];
+    B.omega[k] = B.lock_rotation[k] ? 0.0 : r[5];
+    const double c = std::cos(B.theta[k]), sn = std::sin(B.theta[k]);
+    for (int m = B.first_member[k]; m < B.first_member[k] + B.member_count[k]; ++m) {
+      const double rx = c * B.member_dx[m] - sn * B.member_dy[m], ry = sn * B.member_dx[m] + c * B.member_dy[m];
+      p.x[m] = B.x[k] + rx, p.y[m] = B.y[k] + ry, p.theta[m] = B.theta[k] + B.member_dtheta[m];
+      p.vx[m] = B.vx[k] - B.omega[k] * ry, p.vy[m] = B.vy[k] + B.omega[k] * rx, p.omega[m] = B.omega[k];
+    }
+  }
+  return moves;
+}
+
+/// The tangential springs of /restart/contacts between the file's particles that the scene took
+/// (`index`, file -> scene, -1 for none), and of /restart/wall_contacts against walls that the
+/// case defines at the same coordinates; the others restart at zero.
+void restore_springs(const std::string& file, const std::vector<long>& index, Scene& s) {
+  namespace h5 = cosim::h5;
   if (!h5::exists(file, "/restart/contacts")) return;
+  const std::size_t n = index.size();
   const std::vector<double> springs = h5::read(file, "/restart/contacts", nullptr);
   for (std::size_t r = 0; r + 2 < springs.size(); r += 3) {
     const auto i = static_cast<std::size_t>(springs[r]), j = static_cast<std::size_t>(springs[r + 1]);
@@ -158,35 +205,6 @@ void read_dem_h5(const std::string& file, Scene& s) {
   }
 }
 
-/// The bodies' poses and velocities of /restart/bodies (x, y, theta, vx, vy, omega per body) when
-/// the file holds as many bodies as the case (a `dem pack` with its settled caisson): the case's
-/// bodies move there rigidly, members and all. Returns the moves (old and new pose) per body.
-struct BodyMove {
-  double x0, y0, th0, x1, y1, th1;
-};
-std::vector<BodyMove> restore_bodies(const std::string& file, Scene& s) {
-  namespace h5 = cosim::h5;
-  std::vector<BodyMove> moves;
-  if (!h5::exists(file, "/restart/bodies")) return moves;
-  const std::vector<double> rows = h5::read(file, "/restart/bodies", nullptr);
-  Bodies& B = s.bodies;
-  if (B.size() == 0 || rows.size() != 6 * B.size()) return moves;
-  Particles& p = s.particles;
-  for (std::size_t k = 0; k < B.size(); ++k) {
-    const double* r = &rows[6 * k];
-    moves.push_back({B.x[k], B.y[k], B.theta[k], r[0], r[1], r[2]});
-    B.x[k] = r[0], B.y[k] = r[1], B.theta[k] = r[2], B.vx[k] = r[3], B.vy[k] = r[4];
-    B.omega[k] = B.lock_rotation[k] ? 0.0 : r[5];
-    const double c = std::cos(B.theta[k]), sn = std::sin(B.theta[k]);
-    for (int m = B.first_member[k]; m < B.first_member[k] + B.member_count[k]; ++m) {
-      const double rx = c * B.member_dx[m] - sn * B.member_dy[m], ry = sn * B.member_dx[m] + c * B.member_dy[m];
-      p.x[m] = B.x[k] + rx, p.y[m] = B.y[k] + ry, p.theta[m] = B.theta[k] + B.member_dtheta[m];
-      p.vx[m] = B.vx[k] - B.omega[k] * ry, p.vy[m] = B.vy[k] + B.omega[k] * rx, p.omega[m] = B.omega[k];
-    }
-  }
-  return moves;
-}
-
 /// A dem.h5 to start from: named *.h5, or a file of any name that starts with the HDF5 signature.
 bool hdf5_named_or_signed(const std::string& file) {
   if (file.size() > 3 && file.substr(file.size() - 3) == ".h5") return true;
@@ -195,12 +213,13 @@ bool hdf5_named_or_signed(const std::string& file) {
   return in.read(head, sizeof head) && std::string(head, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
 }
 
-void read_discs(const cosim::Case& c, Scene& s) {
+/// The discs of the case; `from_file` gets a dem.h5's index (file -> scene) when it gives them.
+void read_discs(const cosim::Case& c, Scene& s, std::vector<long>& from_file) {
   if (c.has("dem.particles")) {
     const std::string file = c.path_of("dem.particles.file");
     if (hdf5_named_or_signed(file)) {
       try {
-        read_dem_h5(file, s);  // after read_walls: wall springs are matched by coordinates
+        from_file = read_dem_h5(file, s);
       } catch (const cosim::InputError& e) {
         c.fail("dem.particles.file", e.what());
       }
@@ -490,7 +509,8 @@ CaseScene scene_from_case(const cosim::Case& c) {
 
   read_walls(c, s);
   if (c.text("dem.mound.model") == "rigid") out.mound = read_rigid_mound(c, s);
-  read_discs(c, s);
+  std::vector<long> from_file;  // a dem.h5's particles -> the scene's
+  read_discs(c, s, from_file);
   std::size_t caisson_item = 0;
   for (std::size_t k = 0; k < c.count("dem.body"); ++k) {
     const cosim::Case b = c.item("dem.body", k);
@@ -508,7 +528,9 @@ CaseScene scene_from_case(const cosim::Case& c) {
   std::vector<BodyMove> moves;
   if (c.has("dem.particles") && s.restarted > 0) {
     try {
-      moves = restore_bodies(c.path_of("dem.particles.file"), s);
+      const std::string file = c.path_of("dem.particles.file");
+      moves = restore_bodies(file, s, from_file);
+      restore_springs(file, from_file, s);  // after read_walls: wall springs are matched by coordinates
     } catch (const cosim::InputError& e) {
       c.fail("dem.particles.file", e.what());
     }
@@ -516,10 +538,11 @@ CaseScene scene_from_case(const cosim::Case& c) {
   if (out.caisson >= 0) {
     const cosim::Case b = c.item("dem.body", caisson_item);
     read_panels(c, &b, out);
+    out.body_panels = out.panels;
     if (!moves.empty()) {  // the panels go with the caisson to its settled pose
       const BodyMove& mv = moves[std::size_t(out.caisson)];
       const double dth = mv.th1 - mv.th0, cs = std::cos(dth), sn = std::sin(dth);
-      for (Panel& q : out.panels) {
+      for (Panel& q : out.body_panels) {
         const double rx = q.x - mv.x0, ry = q.y - mv.y0, nx = q.nx;
         q.x = mv.x1 + cs * rx - sn * ry, q.y = mv.y1 + sn * rx + cs * ry;
         q.nx = cs * nx - sn * q.ny, q.ny = sn * nx + cs * q.ny;

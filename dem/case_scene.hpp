@@ -14,10 +14,11 @@ struct CaseScene {
   Scene scene;
   int caisson = -1;                   // the body with role = "caisson" (-1: none)
   std::optional<MoundProfile> mound;  // dem.mound.model = "rigid": the foundation's profile
-  std::vector<Panel> panels;          // the caisson's panels ([dem.panels]); empty without an outline
-  std::string panels_from;            // how they were made, for messages
-  double panel_cell = 0.02;           // m: the larger of dem.panels.dx, dy
-  std::vector<std::string> notes;     // derived numbers to log at start (the model wave's forces)
+  std::vector<Panel> panels;  // the caisson's panels ([dem.panels]) as drawn (the flume's); empty without an outline
+  std::vector<Panel> body_panels;  // the same where the caisson starts (moved with it to a pack's settled pose)
+  std::string panels_from;         // how they were made, for messages
+  double panel_cell = 0.02;        // m: the larger of dem.panels.dx, dy
+  std::vector<std::string> notes;  // derived numbers to log at start (the model wave's forces)
   std::string dt_policy;
   double dt_safety = 0.2;
   double overlap_warning = 0.05;

@@ -63,30 +63,70 @@ Scene empty_like(const Scene& base) {
   return s;
 }
 
+/// The kinetic energy of the free stones (not the bodies) per free stone, J per thickness.
 double free_energy_per_stone(const Simulation& sim) {
   const Particles& p = sim.particles();
-  const auto free = std::count_if(p.inv_mass.begin(), p.inv_mass.end(), [](double im) { return im > 0; });
-  return free > 0 ? sim.kinetic_energy() / double(free) : 0.0;
+  double e = 0;
+  long free = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0.0) continue;
+    ++free;
+    e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    if (p.inv_inertia[i] > 0) e += 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+  }
+  return free > 0 ? e / double(free) : 0.0;
 }
 
 /// Step until the kinetic energy per free stone, averaged over a window of `hold` seconds (one
-/// value per 1 ms of simulated time; hold 0: one value), is below `threshold`, after a minimum
-/// of `min_time`, or `max_time` passed. Returns the time run; `rested` says whether it got there.
-double settle(Simulation& sim, double threshold, double min_time, double max_time, double hold, bool& rested) {
+/// value per 1 ms of simulated time; hold 0: one value), is below `threshold` and `also()` holds
+/// at the window's end, after a minimum of `min_time`, or `max_time` passed; `every_ms()` runs
+/// once per 1 ms. Returns the time run; `rested` says whether it got there.
+/// With `damping` beta > 0 every free velocity (stones, bodies and their members) is divided by
+/// 1 + beta dt after each step: viscous damping -beta m v, which leaves the equilibrium as it is.
+/// With `still_water` the caisson's panels carry the still-water pressure where it is, set before each step.
+struct SettleHooks {
+  std::function<void()> every_ms;
+  std::function<bool()> also;
+  double damping = 0;
+  bool still_water = false;
+};
+
+/// One step; with still water on the panels, their pressures first, where the caisson is now.
+void step_once(Simulation& sim, bool still_water) {
+  if (still_water) {
+    const Settings& st = sim.scene().settings;
+    still_water_pressure(sim.panel_load(), sim.bodies(), st.still_water_level,
+                         st.water_density * std::hypot(st.gx, st.gy));
+  }
+  sim.step();
+}
+
+double settle(Simulation& sim, double threshold, double min_time, double max_time, double hold, bool& rested,
+              const SettleHooks& hooks = {}) {
+  const auto& [every_ms, also, damping, still_water] = hooks;
   const double t0 = sim.time(), dt = sim.dt();
   const long every = std::max(1L, std::lround(1e-3 / dt));
   const long window = std::max(1L, std::lround(hold / 1e-3));
+  const double keep = 1.0 / (1.0 + damping * dt);
+  Particles& p = sim.scene().particles;
+  Bodies& b = sim.scene().bodies;
   double sum = 0;
   long count = 0;
   for (long k = 1;; ++k) {
-    sim.step();
+    step_once(sim, still_water);
+    if (damping > 0) {
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.inv_mass[i] > 0 || p.body[i] >= 0) p.vx[i] *= keep, p.vy[i] *= keep, p.omega[i] *= keep;
+      for (std::size_t j = 0; j < b.size(); ++j) b.vx[j] *= keep, b.vy[j] *= keep, b.omega[j] *= keep;
+    }
     if (k % every) continue;
+    if (every_ms) every_ms();
     const double t = sim.time() - t0;
     rested = false;
     if (t >= max_time) return t;
     sum += free_energy_per_stone(sim), ++count;
     if (count < window) continue;
-    if (t >= min_time && sum / double(count) < threshold) return rested = true, t;
+    if (t >= min_time && sum / double(count) < threshold && (!also || also())) return rested = true, t;
     sum = 0, count = 0;
   }
 }
@@ -95,6 +135,8 @@ double settle(Simulation& sim, double threshold, double min_time, double max_tim
 /// (what is above the profile goes; the rest settles again); the pack is at rest when its mean over
 /// kHold seconds is below the threshold.
 constexpr double kDepositFactor = 10.0, kHold = 0.05;
+/// After the damped settling, the pack runs this long without the damping and must still be at rest.
+constexpr double kCheck = 0.1;
 
 /// The caisson's base on the highest bounding circle of the stones under it.
 void place_caisson(Scene& t, const PackSpec& sp, PackResult& res, const std::function<void(const std::string&)>& log) {
@@ -112,19 +154,11 @@ void place_caisson(Scene& t, const PackSpec& sp, PackResult& res, const std::fun
                   c.mass, y0));
 }
 
-/// Still water on the caisson's panels: p = rho_w g (level - y) below the level, 0 above, at the
-/// panels' centres where the caisson was set (it moves by millimetres while it settles).
-PanelLoad still_water_panels(const Simulation& sim, const PackCaisson& c, const PackResult& res) {
+/// The caisson's panels where it was set (settle() gives them the still water where it is, each step).
+PanelLoad caisson_panels(const Simulation& sim, const PackCaisson& c, const PackResult& res) {
   std::vector<double> px, py;
   rectangle_outline(c.x0, res.caisson_y0, c.width, c.height, px, py);
-  const std::vector<Panel> panels = cut_outline(px, py, c.edges, c.panel_dx, c.panel_dy);
-  PanelLoad load = attach_panels(sim.bodies(), res.caisson, panels);
-  const Settings& st = sim.scene().settings;
-  const double rho_g = st.water_density * std::hypot(st.gx, st.gy);
-  const std::size_t k = static_cast<std::size_t>(res.caisson);
-  for (std::size_t j = 0; j < load.pressure.size(); ++j)
-    load.pressure[j] = std::max(0.0, rho_g * (st.still_water_level - (sim.bodies().y[k] + load.dy[j])));
-  return load;
+  return attach_panels(sim.bodies(), res.caisson, cut_outline(px, py, c.edges, c.panel_dx, c.panel_dy));
 }
 
 }  // namespace
@@ -233,9 +267,68 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
                   res.stones, res.fixed, m.base_level + sp.fixed_layer * sp.d50));
   if (sp.caisson.present) place_caisson(t, sp, res, log);
   sim = std::make_unique<Simulation>(std::move(t));
-  if (res.caisson >= 0 && std::isfinite(base.settings.still_water_level))
-    sim->panel_load() = still_water_panels(*sim, sp.caisson, res);
-  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold, res.at_rest);
+  const bool water = res.caisson >= 0 && std::isfinite(base.settings.still_water_level);
+  if (water) sim->panel_load() = caisson_panels(*sim, sp.caisson, res);
+  std::function<void()> trace;
+  std::function<bool()> caisson_still;
+  std::vector<double> speeds;  // the caisson's largest point speed per 1 ms, the last kHold seconds
+  if (res.caisson >= 0) {
+    const auto k = std::size_t(res.caisson);
+    const Bodies& b = sim->bodies();
+    // the farthest point of the caisson from its centre of gravity: a corner of the rectangle
+    const double hx = 0.5 * sp.caisson.width + std::abs(sp.caisson.cog_dx);
+    const double hy = 0.5 * sp.caisson.height + std::abs(sp.caisson.cog_dy), reach = std::hypot(hx, hy);
+    const double t0 = sim->time(), y_set = b.y[k];
+    const long window = std::lround(kHold / 1e-3);
+    trace = [&, k, reach, t0, y_set, window] {
+      const double t = sim->time() - t0;
+      res.caisson_trace.insert(res.caisson_trace.end(), {t, b.x[k], b.y[k], b.theta[k], b.vx[k], b.vy[k], b.omega[k]});
+      speeds.push_back(std::hypot(b.vx[k], b.vy[k]) + std::abs(b.omega[k]) * reach);
+      if (long(speeds.size()) > window) speeds.erase(speeds.begin());
+      if (std::lround(t * 1e3) % 100 == 0)
+        log(fmt::format(
+            "pack: t {:.2f} s: caisson dy {:+.4f} mm, theta {:+.4f} mrad, v ({:+.2e}, {:+.2e}) m/s, "
+            "omega {:+.2e} rad/s; stones {:.3g} J each",
+            t, 1e3 * (b.y[k] - y_set), 1e3 * b.theta[k], b.vx[k], b.vy[k], b.omega[k], free_energy_per_stone(*sim)));
+    };
+    caisson_still = [&, window] {
+      return long(speeds.size()) == window && *std::max_element(speeds.begin(), speeds.end()) < sp.caisson_rest_speed;
+    };
+  }
+  // damped until at rest, then without damping for kCheck seconds: at rest, or not, at its end
+  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold, res.at_rest,
+                           {trace, caisson_still, sp.damping, water});
+  if (sp.damping > 0) {
+    log(fmt::format("pack: {} with the settling damping {} 1/s after {:.3g} s; then {} s without it",
+                    res.at_rest ? "at rest" : "NOT at rest", sp.damping, res.settle_time, kCheck));
+    const long steps = std::lround(kCheck / sim->dt()), every = std::max(1L, std::lround(1e-3 / sim->dt()));
+    double sum = 0;
+    long count = 0;
+    for (long k = 1; k <= steps; ++k) {
+      step_once(*sim, water);
+      if (k % every) continue;
+      if (trace) trace();
+      if (double(k) * sim->dt() > kCheck - kHold) sum += free_energy_per_stone(*sim), ++count;
+    }
+    res.settle_time += double(steps) * sim->dt();
+    res.at_rest = count > 0 && sum / double(count) < res.rest_threshold && (!caisson_still || caisson_still());
+  }
+  if (res.caisson >= 0) {
+    const auto k = std::size_t(res.caisson);
+    const Bodies& b = sim->bodies();
+    res.caisson_speed = speeds.empty() ? 0.0 : *std::max_element(speeds.begin(), speeds.end());
+    res.caisson_energy =
+        0.5 * b.mass[k] * (b.vx[k] * b.vx[k] + b.vy[k] * b.vy[k]) + 0.5 * b.inertia[k] * b.omega[k] * b.omega[k];
+    res.caisson_at_rest = res.at_rest;
+    const double drop = res.caisson_y0 + 0.5 * sp.caisson.height + sp.caisson.cog_dy - b.y[k],
+                 g = std::hypot(base.settings.gx, base.settings.gy);
+    log(
+        fmt::format("pack: caisson settled by {:.4g} mm, turned {:+.4g} mrad; at the end its fastest point moves at "
+                    "{:.3g} m/s at most over the last {} s (at rest below {:.3g}), kinetic energy {:.3g} J = {:.2g} of "
+                    "m g x settlement",
+                    1e3 * drop, 1e3 * b.theta[k], res.caisson_speed, kHold, sp.caisson_rest_speed, res.caisson_energy,
+                    res.caisson_energy / (b.mass[k] * g * std::max(drop, 1e-12))));
+  }
   res.energy_per_stone = free_energy_per_stone(*sim);
   const Particles& q = sim->particles();
   for (std::size_t i = 0; i < q.size(); ++i)

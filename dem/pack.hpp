@@ -49,10 +49,12 @@ struct PackSpec {
   double fixed_layer = 0.7;   // D50: stones with centre below base + this x D50 are fixed
   double rest_energy = 1e-5;  // kinetic energy per free stone / (m50 g D50) that counts as at rest
   double max_time = 2.0;      // s of simulated time per stage before giving up
-  double fill = 1.15;         // stones generated / stones estimated to fill the toe-to-toe box to the crest
-  int material = 0;           // stones' material
-  int wall_material = 0;      // side walls' and bed's material
-  PackCaisson caisson;        // set on the trimmed mound before the last settling
+  double damping = 20.0;      // 1/s: viscous damping of the free velocities in the last settling (then a check without)
+  double caisson_rest_speed = 1e-4;  // m/s: the caisson is at rest when no point of it moves faster over 0.05 s
+  double fill = 1.15;                // stones generated / stones estimated to fill the toe-to-toe box to the crest
+  int material = 0;                  // stones' material
+  int wall_material = 0;             // side walls' and bed's material
+  PackCaisson caisson;               // set on the trimmed mound before the last settling
 };
 
 struct PackResult {
@@ -67,6 +69,11 @@ struct PackResult {
   double bed_x0 = 0, bed_x1 = 0;  // the bed wall's ends at base_level
   int caisson = -1;               // its body index in sim, -1: none
   double caisson_y0 = 0;          // m: where its base was set
+  // The caisson while it settles, one row per 1 ms: t (s from its placing), x, y, theta, vx, vy, omega.
+  std::vector<double> caisson_trace;
+  double caisson_speed = 0;   // m/s: the largest speed of a point of the caisson over the last 0.05 s
+  double caisson_energy = 0;  // J: its kinetic energy at the end
+  bool caisson_at_rest = false;
 };
 
 /// Pack the mound. `base` holds settings, materials and laws (its particles and walls are not used).

@@ -1,5 +1,6 @@
 #include "panels.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -75,6 +76,13 @@ PanelLoad attach_panels(const Bodies& b, int body, const std::vector<Panel>& pan
   }
   L.pressure.assign(panels.size(), 0.0);
   return L;
+}
+
+void still_water_pressure(PanelLoad& L, const Bodies& b, double level, double rho_g) {
+  const auto k = std::size_t(L.body);
+  const double s = std::sin(b.theta[k]), c = std::cos(b.theta[k]);
+  for (std::size_t i = 0; i < L.size(); ++i)
+    L.pressure[i] = std::max(0.0, rho_g * (level - (b.y[k] + s * L.dx[i] + c * L.dy[i])));
 }
 
 void panel_force(const PanelLoad& L, const Bodies& b, double thickness, double& Fx, double& Fy, double& M) {

@@ -55,6 +55,10 @@ struct PanelLoad {
 /// Attach `panels` (world coordinates at the body's present pose) to body `body`.
 PanelLoad attach_panels(const Bodies& b, int body, const std::vector<Panel>& panels);
 
+/// Still water on the panels: p = rho_g (level - y) at each panel's centre below the level, 0 above,
+/// where the body is now (Pa; rho_g = rho_w |g|). The pressures stay until set again.
+void still_water_pressure(PanelLoad& load, const Bodies& b, double level, double rho_g);
+
 /// Force and moment of the panel pressures on the body at its current pose.
 void panel_force(const PanelLoad& load, const Bodies& b, double thickness, double& Fx, double& Fy, double& M);
 

@@ -179,7 +179,13 @@ class Output {
     file_.attribute("/pack", "settle_time", r.settle_time);
     file_.attribute("/pack", "highest_above_profile", r.highest_above);
     file_.attribute("/pack", "at_rest", r.at_rest ? 1.0 : zero);
-    if (r.caisson >= 0) file_.write("/pack/caisson_y0", std::span<const double>(&r.caisson_y0, 1), {}, "m");
+    if (r.caisson < 0) return;
+    file_.write("/pack/caisson_y0", std::span<const double>(&r.caisson_y0, 1), {}, "m");
+    file_.write("/pack/caisson_trace", r.caisson_trace, {r.caisson_trace.size() / 7, 7},
+                "s, m, m, rad, m/s, m/s, rad/s");
+    file_.write("/pack/caisson_speed", std::span<const double>(&r.caisson_speed, 1), {}, "m/s");
+    file_.attribute("/pack", "caisson_energy", r.caisson_energy);
+    file_.attribute("/pack", "caisson_at_rest", r.caisson_at_rest ? 1.0 : zero);
   }
 
   /// What a restart needs, for the last state: /restart/time, velocity (N, 3) vx, vy, omega
@@ -445,6 +451,25 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
   }
 }
 
+/// dem.panels.still_water: the hydrostatic pressure of [dem.water] on the caisson's panels, where it starts.
+void still_water_load(const cosim::Case& c, const CaseScene& cs, Simulation& sim, bool quiet) {
+  const Settings& st = sim.scene().settings;
+  if (!std::isfinite(st.still_water_level))
+    c.fail("dem.panels.still_water", "needs [dem.water] (the still-water level)");
+  if (cs.caisson < 0) c.fail("dem.panels.still_water", "needs a [[dem.body]] with role = \"caisson\"");
+  if (cs.body_panels.empty())
+    c.fail("dem.panels.still_water", "the caisson is not a rectangle: give its outline in dem.panels.outline");
+  PanelLoad& load = sim.panel_load();
+  load = attach_panels(sim.bodies(), cs.caisson, cs.body_panels);
+  still_water_pressure(load, sim.bodies(), st.still_water_level, st.water_density * std::hypot(st.gx, st.gy));
+  double fx, fy, m;
+  panel_force(load, sim.bodies(), st.thickness, fx, fy, m);
+  cosim::log_line(kProgram, quiet,
+                  fmt::format("still water at y {:.6g} m on the caisson's {} panels: Fx {:.6g} N, Fy {:.6g} N, M "
+                              "{:.6g} N m (held)",
+                              st.still_water_level, load.size(), fx, fy, m));
+}
+
 }  // namespace
 
 int run_case(const cosim::RunOptions& o) {
@@ -484,7 +509,11 @@ int run_case(const cosim::RunOptions& o) {
       c.fail("dem.panels.outline", "dem run --attach: the caisson is not a rectangle: give its outline");
     if (!o.replay.empty()) c.fail("dem", "dem run: --attach and --replay exclude each other");
   }
-  if (plan.replaying() || !o.attach.empty()) sim.panel_load() = attach_panels(sim.bodies(), cs.caisson, cs.panels);
+  // the panels attach where the caisson starts (a pack's settled pose); the flume's are as drawn
+  if (plan.replaying() || !o.attach.empty())
+    sim.panel_load() = attach_panels(sim.bodies(), cs.caisson, cs.body_panels);
+  else if (c.flag("dem.panels.still_water"))
+    still_water_load(c, cs, sim, o.quiet);
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
   Output out(o.out, c, sim, cs.caisson);
@@ -599,6 +628,7 @@ int pack_case(const cosim::RunOptions& o) {
   sp.seed = static_cast<unsigned long>(c.integer("dem.pack.seed"));
   sp.fixed_layer = c.real("dem.pack.fixed_layer"), sp.rest_energy = c.real("dem.pack.rest_energy");
   sp.max_time = c.real("dem.pack.max_time"), sp.fill = c.real("dem.pack.fill");
+  sp.caisson_rest_speed = c.real("dem.pack.caisson_rest_speed"), sp.damping = c.real("dem.pack.damping");
   sp.material = case_material(c, base, "dem.pack.material");
   sp.wall_material = case_material(c, base, "dem.pack.wall_material");
   for (std::size_t k = 0; k < c.count("dem.body"); ++k) {

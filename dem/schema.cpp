@@ -153,6 +153,13 @@ void declare_dem_keys(Schema& s) {
          "At rest when the kinetic energy per free stone is below this x m50 g d50 (m50 the mass of a d50 stone).");
   s.real("dem.pack.max_time", 2.0, "s", Range::positive(),
          "Simulated time each stage (deposit, settling) may take before it stops, at rest or not.");
+  s.real("dem.pack.damping", 20.0, "1/s", Range::non_negative(),
+         "Viscous damping -beta m v of the stones and the caisson in the last settling (it leaves the equilibrium as "
+         "it is: the caisson's rocking on the rolling stones is a slow mode the contacts damp little); then 0.1 s "
+         "without it, at whose end the pack must still be at rest. 0: none.");
+  s.real("dem.pack.caisson_rest_speed", 1e-4, "m/s", Range::positive(),
+         "With a caisson: the pack is at rest when, besides the stones' energy, no point of the caisson moved faster "
+         "than this over the last 0.05 s.");
   s.real("dem.pack.fill", 1.15, "-", Range::closed(0.5, 3.0),
          "Stones generated over those that fill the toe-to-toe box to the crest at porosity 0.2.");
   s.text("dem.pack.material", "rubble", "Material of the stones.");
@@ -174,6 +181,10 @@ void declare_dem_keys(Schema& s) {
          "equal panels (the paper's grid: 0.02).");
   s.real("dem.panels.dy", 0.02, "m", Range::positive(),
          "Flume cell height along the caisson: the other edges are cut into round(length / dy) panels.");
+
+  s.boolean("dem.panels.still_water", false,
+            "dem run without --replay or --attach: the caisson's panels carry the still-water pressure of [dem.water], "
+            "p = rho_w g (level - y) at each panel where the run starts (as dem pack settles the caisson).");
 
   s.section("dem.replay", "dem run --replay FILE.h5: recorded panel pressures.", false);
   s.option("dem.replay.outside", "refuse", {"refuse", "hold"},

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -102,37 +103,67 @@ TEST(Pack, SmallMoundIsInsideItsProfileAtRestAndPorous) {
 }
 
 // The caisson of pack_small_caisson.toml (0.1 m x 0.1 m, 17.5 kg per metre) set on the trimmed
-// mound and settled with it under its weight and still water at y = 0.12 m. The panel force of
-// the still water on a rectangle with its base at y0 (where it was set, /pack/caisson_y0) is the buoyancy Fy = rho_w g
-// B (level - y0) (the sides' forces cancel; the panels' midpoint rule is exact for a linear pressure): within 0.1 %
-// (the caisson's tilt turns the panels by a few mrad, cos 0.03 = 0.9996). A run from the file starts at the settled
-// pose
-// (/caisson/position counts from it) and stays there: under 1 mm and 5 mrad over 0.1 s
-// (measured 0.2 mm, 1.9 mrad: the caisson-stone springs restart at zero).
+// mound and settled with it under its weight and still water at y = 0.12 m (the pressure on its
+// panels where it is, each step), damped, then 0.1 s without damping:
+//   - at rest by the pack's criterion: no point of the caisson faster than 1e-4 m/s over the last
+//     0.05 s (/pack/caisson_speed);
+//   - the still-water force on the panels at the settled pose is Archimedes' rho_w g A, A the area
+//     of the tilted rectangle below the level (clipped exactly here): within 1e-3 (the panel cut at
+//     the waterline is the midpoint rule on a kinked pressure; measured 2e-4);
+//   - `dem run` from the file (springs restored, the caisson-stone ones too) with gravity and the
+//     same still water (dem.panels.still_water) keeps the caisson still over 1 s: it moves less
+//     than 1e-5 m and turns less than 2e-5 rad, and no speed above the rest criterion's 1e-4 m/s
+//     (measured 1.2e-6 m, 2.5e-6 rad, 3.1e-5 m/s; with the caisson-stone springs at zero 7.6e-6 m,
+//     9.7e-5 rad, 3.3e-4 m/s). /caisson/position counts from the settled pose.
 TEST(Pack, CaissonSettlesOnThePackAndRunsStartFromItsPose) {
   const std::string c = kSrc + "/tests/dem/pack_small_caisson.toml";
   const Result r = sh(kBin + "/dem pack " + c + " --out " + kOut + "/packc.h5");
   ASSERT_EQ(r.code, 0) << r.output;
   check_layout("packc.h5");
-  const double y0 = read("packc.h5", "/pack/caisson_y0")[0];
-  std::vector<std::uint64_t> dims;
-  const std::vector<double> f = read("packc.h5", "/caisson/force", &dims);
-  const double fy = f[f.size() - 2], buoyancy = 1000 * kG * 0.1 * (0.12 - y0);
-  std::printf("caisson set at y0 %.5g m; still-water force Fy %.4f N, rho g B (level - y0) %.4f N\n", y0, fy, buoyancy);
-  EXPECT_NEAR(fy, buoyancy, 1e-3 * buoyancy);
+  const std::string file = kOut + "/packc.h5";
+  const double speed = read("packc.h5", "/pack/caisson_speed")[0];
+  EXPECT_EQ(r.output.find("NOT at rest"), std::string::npos) << r.output;
+  EXPECT_LT(speed, 1e-4);
   const std::vector<double> bodies = read("packc.h5", "/restart/bodies");
   ASSERT_EQ(bodies.size(), 6u);
+  // the caisson's outline (its centre of gravity is the rectangle's centre) below the level
+  constexpr double kLevel = 0.12, kHalf = 0.05;
+  const double cx = bodies[0], cy = bodies[1], ct = std::cos(bodies[2]), st = std::sin(bodies[2]);
+  std::vector<std::array<double, 2>> box, wet;
+  for (const auto& [u, v] : {std::array{-kHalf, kHalf}, {-kHalf, -kHalf}, {kHalf, -kHalf}, {kHalf, kHalf}})
+    box.push_back({cx + ct * u - st * v, cy + st * u + ct * v});
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    const auto& a = box[i];
+    const auto& b = box[(i + 1) % box.size()];
+    if (a[1] <= kLevel) wet.push_back(a);
+    if ((a[1] <= kLevel) != (b[1] <= kLevel))
+      wet.push_back({a[0] + (kLevel - a[1]) / (b[1] - a[1]) * (b[0] - a[0]), kLevel});
+  }
+  double area = 0;
+  for (std::size_t i = 0; i < wet.size(); ++i)
+    area += 0.5 * (wet[i][0] * wet[(i + 1) % wet.size()][1] - wet[(i + 1) % wet.size()][0] * wet[i][1]);
+  const std::vector<double> f = read("packc.h5", "/caisson/force");
+  const double fy = f[f.size() - 2], archimedes = 1000 * kG * area;
+  std::printf("caisson at rest: fastest point %.3g m/s; still-water force Fy %.4f N, rho g A %.4f N (tilt %.3g mrad)\n",
+              speed, fy, archimedes, 1e3 * bodies[2]);
+  EXPECT_NEAR(fy, archimedes, 1e-3 * archimedes);
 
-  const Result run =
-      sh(kBin + "/dem run " + c + " --set dem.particles.file=" + kOut + "/packc.h5 --out " + kOut + "/runc.h5");
+  const Result run = sh(kBin + "/dem run " + c + " --set dem.particles.file=" + file +
+                        " --set dem.panels.still_water=true --set run.end_time=1 --out " + kOut + "/runc.h5");
   ASSERT_EQ(run.code, 0) << run.output;
   EXPECT_NE(run.output.find("the caisson starts from its settled pose"), std::string::npos) << run.output;
-  const std::vector<double> pos = read("runc.h5", "/caisson/position");
-  const std::size_t last = pos.size() - 3;
-  const double moved = std::hypot(pos[last], pos[last + 1]), turned = std::abs(pos[last + 2]);
-  std::printf("run from the pack: caisson moved %.3g mm, turned %.3g mrad over 0.1 s\n", 1e3 * moved, 1e3 * turned);
-  EXPECT_LT(moved, 1e-3);
-  EXPECT_LT(turned, 5e-3);
+  const std::vector<double> pos = read("runc.h5", "/caisson/position"), vel = read("runc.h5", "/caisson/velocity");
+  double moved = 0, turned = 0, fastest = 0;
+  for (std::size_t k = 0; k + 2 < pos.size(); k += 3) {
+    moved = std::max(moved, std::hypot(pos[k], pos[k + 1])), turned = std::max(turned, std::abs(pos[k + 2]));
+    fastest = std::max(fastest, std::hypot(vel[k], vel[k + 1]));
+  }
+  std::printf(
+      "run from the pack, still water: caisson moved %.3g m, turned %.3g rad, speed %.3g m/s at most over 1 s\n", moved,
+      turned, fastest);
+  EXPECT_LT(moved, 1e-5);
+  EXPECT_LT(turned, 2e-5);
+  EXPECT_LT(fastest, 1e-4);
 }
 
 }  // namespace
