@@ -178,7 +178,7 @@ std::vector<BodyMove> restore_bodies(const std::string& file, Scene& s, std::vec
 
 /// The tangential springs of /restart/contacts between the file's particles that the scene took
 /// (`index`, file -> scene, -1 for none), and of /restart/wall_contacts against walls that the
-/// case defines at the same coordinates; the others restart at zero.
+/// case defines at the same coordinates (to 1e-9 m); the others restart at zero.
 void restore_springs(const std::string& file, const std::vector<long>& index, Scene& s) {
   namespace h5 = cosim::h5;
   if (!h5::exists(file, "/restart/contacts")) return;
@@ -194,7 +194,8 @@ void restore_springs(const std::string& file, const std::vector<long>& index, Sc
   for (std::size_t w = 0; w < wall_index.size(); ++w)
     for (std::size_t v = 0; v < s.walls.size(); ++v) {
       const Segment& g = s.walls[v];
-      if (g.x0 == walls[4 * w] && g.y0 == walls[4 * w + 1] && g.x1 == walls[4 * w + 2] && g.y1 == walls[4 * w + 3])
+      const double* f = &walls[4 * w];  // the same coordinates to 1e-9 m (a case gives them in decimals)
+      if (std::max({std::abs(g.x0 - f[0]), std::abs(g.y0 - f[1]), std::abs(g.x1 - f[2]), std::abs(g.y1 - f[3])}) < 1e-9)
         wall_index[w] = static_cast<int>(v);
     }
   const std::vector<double> ws = h5::read(file, "/restart/wall_contacts", nullptr);

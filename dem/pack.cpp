@@ -150,6 +150,7 @@ void place_caisson(Scene& t, const PackSpec& sp, PackResult& res, const std::fun
   res.caisson =
       add_rectangle_body(t, c.name, c.x0, y0, c.width, c.height, c.diameter, c.material, c.mass, cx, cy, inertia);
   res.caisson_y0 = y0;
+  res.caisson_drawn = {cx, c.drawn_y0 + 0.5 * c.height + c.cog_dy, 0.0};
   log(fmt::format("pack: caisson '{}' ({} kg) set with its base at y {:.5g} m (the highest stone under it)", c.name,
                   c.mass, y0));
 }
@@ -159,6 +160,92 @@ PanelLoad caisson_panels(const Simulation& sim, const PackCaisson& c, const Pack
   std::vector<double> px, py;
   rectangle_outline(c.x0, res.caisson_y0, c.width, c.height, px, py);
   return attach_panels(sim.bodies(), res.caisson, cut_outline(px, py, c.edges, c.panel_dx, c.panel_dy));
+}
+
+/// The simulation's scene as it is now, with the tangential springs of its contacts, to go on in a
+/// new Simulation (the particles keep their indices; the search's warm starts are not kept).
+Scene scene_now(const Simulation& sim) {
+  Scene s = sim.scene();
+  s.springs.clear(), s.wall_springs.clear();
+  const NeighborList& nl = sim.neighbors();
+  auto pairs = [&](const auto& list, const std::vector<int>& other, std::vector<Scene::Spring>& out) {
+    for (std::size_t k = 0; k < list.size(); ++k)
+      if (list.e_s[k] != 0.0) out.push_back({list.i[k], other[k], list.e_s[k]});
+  };
+  pairs(nl.discs, nl.discs.j, s.springs), pairs(nl.sq_sq, nl.sq_sq.j, s.springs);
+  pairs(nl.sq_disc, nl.sq_disc.j, s.springs);
+  pairs(nl.walls, nl.walls.w, s.wall_springs), pairs(nl.sq_walls, nl.sq_walls.w, s.wall_springs);
+  return s;
+}
+
+/// 4. The caisson set on the settled mound and settled with it under its weight and the still
+/// water: damped (sp.damping) until at rest, then kCheck seconds without damping, at whose end it
+/// must still be at rest (else damped again, until sp.max_time).
+void settle_caisson(std::unique_ptr<Simulation>& sim, const PackSpec& sp, PackResult& res,
+                    const std::function<void(const std::string&)>& log) {
+  Scene u = scene_now(*sim);
+  place_caisson(u, sp, res, log);
+  sim = std::make_unique<Simulation>(std::move(u));
+  const Settings& st = sim->scene().settings;
+  const bool water = std::isfinite(st.still_water_level);
+  if (water) sim->panel_load() = caisson_panels(*sim, sp.caisson, res);
+  const auto k = std::size_t(res.caisson);
+  const Bodies& b = sim->bodies();
+  // the farthest point of the caisson from its centre of gravity: a corner of the rectangle
+  const double hx = 0.5 * sp.caisson.width + std::abs(sp.caisson.cog_dx);
+  const double hy = 0.5 * sp.caisson.height + std::abs(sp.caisson.cog_dy), reach = std::hypot(hx, hy);
+  const double y_set = b.y[k];
+  const long window = std::lround(kHold / 1e-3);
+  std::vector<double> speeds;  // the caisson's largest point speed per 1 ms, the last kHold seconds
+  auto trace = [&] {
+    const double t = sim->time();
+    res.caisson_trace.insert(res.caisson_trace.end(), {t, b.x[k], b.y[k], b.theta[k], b.vx[k], b.vy[k], b.omega[k]});
+    speeds.push_back(std::hypot(b.vx[k], b.vy[k]) + std::abs(b.omega[k]) * reach);
+    if (long(speeds.size()) > window) speeds.erase(speeds.begin());
+    if (std::lround(t * 1e3) % 100 == 0)
+      log(fmt::format(
+          "pack: t {:.2f} s: caisson dy {:+.4f} mm, theta {:+.4f} mrad, v ({:+.2e}, {:+.2e}) m/s, "
+          "omega {:+.2e} rad/s; stones {:.3g} J each",
+          t, 1e3 * (b.y[k] - y_set), 1e3 * b.theta[k], b.vx[k], b.vy[k], b.omega[k], free_energy_per_stone(*sim)));
+  };
+  auto still = [&] {
+    return long(speeds.size()) == window && *std::max_element(speeds.begin(), speeds.end()) < sp.caisson_rest_speed;
+  };
+  const long every = std::max(1L, std::lround(1e-3 / sim->dt()));
+  for (int round = 1; sim->time() < sp.max_time; ++round) {
+    const double damped = settle(*sim, res.rest_threshold, kHold, sp.max_time - sim->time(), kHold, res.at_rest,
+                                 {trace, still, sp.damping, water});
+    if (sp.damping == 0) break;
+    log(fmt::format("pack: {} with the settling damping {} 1/s after {:.3g} s (round {}); then {} s without it",
+                    res.at_rest ? "at rest" : "NOT at rest", sp.damping, damped, round, kCheck));
+    double sum = 0;
+    long count = 0;
+    const long steps = std::lround(kCheck / sim->dt());
+    for (long n = 1; n <= steps; ++n) {
+      step_once(*sim, water);
+      if (n % every) continue;
+      trace();
+      if (double(n) * sim->dt() > kCheck - kHold) sum += free_energy_per_stone(*sim), ++count;
+    }
+    res.at_rest = count > 0 && sum / double(count) < res.rest_threshold && still();
+    if (res.at_rest) break;
+    log(
+        fmt::format("pack: moving again without the damping ({:.3g} J per free stone, the caisson's fastest point "
+                    "{:.3g} m/s)",
+                    sum / double(std::max(1L, count)), *std::max_element(speeds.begin(), speeds.end())));
+  }
+  res.settle_time += sim->time();
+  res.caisson_speed = speeds.empty() ? 0.0 : *std::max_element(speeds.begin(), speeds.end());
+  res.caisson_energy =
+      0.5 * b.mass[k] * (b.vx[k] * b.vx[k] + b.vy[k] * b.vy[k]) + 0.5 * b.inertia[k] * b.omega[k] * b.omega[k];
+  res.caisson_at_rest = res.at_rest;
+  const double drop = y_set - b.y[k], g = std::hypot(st.gx, st.gy);
+  log(
+      fmt::format("pack: caisson settled by {:.4g} mm, turned {:+.4g} mrad; at the end its fastest point moves at "
+                  "{:.3g} m/s at most over the last {} s (at rest below {:.3g}), kinetic energy {:.3g} J = {:.2g} of "
+                  "m g x settlement",
+                  1e3 * drop, 1e3 * b.theta[k], res.caisson_speed, kHold, sp.caisson_rest_speed, res.caisson_energy,
+                  res.caisson_energy / (b.mass[k] * g * std::max(drop, 1e-12))));
 }
 
 }  // namespace
@@ -265,70 +352,12 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
   res.stones = t.particles.size();
   log(fmt::format("pack: trimmed to the profile: {} stones kept ({} fixed in the bottom layer, centre below {:.4g} m)",
                   res.stones, res.fixed, m.base_level + sp.fixed_layer * sp.d50));
-  if (sp.caisson.present) place_caisson(t, sp, res, log);
+  // 3. the mound alone, to rest without damping (its slopes find their own rest)
   sim = std::make_unique<Simulation>(std::move(t));
-  const bool water = res.caisson >= 0 && std::isfinite(base.settings.still_water_level);
-  if (water) sim->panel_load() = caisson_panels(*sim, sp.caisson, res);
-  std::function<void()> trace;
-  std::function<bool()> caisson_still;
-  std::vector<double> speeds;  // the caisson's largest point speed per 1 ms, the last kHold seconds
-  if (res.caisson >= 0) {
-    const auto k = std::size_t(res.caisson);
-    const Bodies& b = sim->bodies();
-    // the farthest point of the caisson from its centre of gravity: a corner of the rectangle
-    const double hx = 0.5 * sp.caisson.width + std::abs(sp.caisson.cog_dx);
-    const double hy = 0.5 * sp.caisson.height + std::abs(sp.caisson.cog_dy), reach = std::hypot(hx, hy);
-    const double t0 = sim->time(), y_set = b.y[k];
-    const long window = std::lround(kHold / 1e-3);
-    trace = [&, k, reach, t0, y_set, window] {
-      const double t = sim->time() - t0;
-      res.caisson_trace.insert(res.caisson_trace.end(), {t, b.x[k], b.y[k], b.theta[k], b.vx[k], b.vy[k], b.omega[k]});
-      speeds.push_back(std::hypot(b.vx[k], b.vy[k]) + std::abs(b.omega[k]) * reach);
-      if (long(speeds.size()) > window) speeds.erase(speeds.begin());
-      if (std::lround(t * 1e3) % 100 == 0)
-        log(fmt::format(
-            "pack: t {:.2f} s: caisson dy {:+.4f} mm, theta {:+.4f} mrad, v ({:+.2e}, {:+.2e}) m/s, "
-            "omega {:+.2e} rad/s; stones {:.3g} J each",
-            t, 1e3 * (b.y[k] - y_set), 1e3 * b.theta[k], b.vx[k], b.vy[k], b.omega[k], free_energy_per_stone(*sim)));
-    };
-    caisson_still = [&, window] {
-      return long(speeds.size()) == window && *std::max_element(speeds.begin(), speeds.end()) < sp.caisson_rest_speed;
-    };
-  }
-  // damped until at rest, then without damping for kCheck seconds: at rest, or not, at its end
-  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold, res.at_rest,
-                           {trace, caisson_still, sp.damping, water});
-  if (sp.damping > 0) {
-    log(fmt::format("pack: {} with the settling damping {} 1/s after {:.3g} s; then {} s without it",
-                    res.at_rest ? "at rest" : "NOT at rest", sp.damping, res.settle_time, kCheck));
-    const long steps = std::lround(kCheck / sim->dt()), every = std::max(1L, std::lround(1e-3 / sim->dt()));
-    double sum = 0;
-    long count = 0;
-    for (long k = 1; k <= steps; ++k) {
-      step_once(*sim, water);
-      if (k % every) continue;
-      if (trace) trace();
-      if (double(k) * sim->dt() > kCheck - kHold) sum += free_energy_per_stone(*sim), ++count;
-    }
-    res.settle_time += double(steps) * sim->dt();
-    res.at_rest = count > 0 && sum / double(count) < res.rest_threshold && (!caisson_still || caisson_still());
-  }
-  if (res.caisson >= 0) {
-    const auto k = std::size_t(res.caisson);
-    const Bodies& b = sim->bodies();
-    res.caisson_speed = speeds.empty() ? 0.0 : *std::max_element(speeds.begin(), speeds.end());
-    res.caisson_energy =
-        0.5 * b.mass[k] * (b.vx[k] * b.vx[k] + b.vy[k] * b.vy[k]) + 0.5 * b.inertia[k] * b.omega[k] * b.omega[k];
-    res.caisson_at_rest = res.at_rest;
-    const double drop = res.caisson_y0 + 0.5 * sp.caisson.height + sp.caisson.cog_dy - b.y[k],
-                 g = std::hypot(base.settings.gx, base.settings.gy);
-    log(
-        fmt::format("pack: caisson settled by {:.4g} mm, turned {:+.4g} mrad; at the end its fastest point moves at "
-                    "{:.3g} m/s at most over the last {} s (at rest below {:.3g}), kinetic energy {:.3g} J = {:.2g} of "
-                    "m g x settlement",
-                    1e3 * drop, 1e3 * b.theta[k], res.caisson_speed, kHold, sp.caisson_rest_speed, res.caisson_energy,
-                    res.caisson_energy / (b.mass[k] * g * std::max(drop, 1e-12))));
-  }
+  res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold, res.at_rest);
+  log(fmt::format("pack: the trimmed mound {} after {:.3g} s simulated ({:.3g} s wall), {:.3g} J per free stone",
+                  res.at_rest ? "at rest" : "NOT at rest", res.settle_time, seconds(), free_energy_per_stone(*sim)));
+  if (sp.caisson.present) settle_caisson(sim, sp, res, log);
   res.energy_per_stone = free_energy_per_stone(*sim);
   const Particles& q = sim->particles();
   for (std::size_t i = 0; i < q.size(); ++i)

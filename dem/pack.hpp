@@ -12,6 +12,7 @@
 // area), the stones' parts counted on a grid of cells D50 / 20 wide.
 // Units: SI. Stability: the case's dt check applies to the stones' pairs (run.cpp).
 #pragma once
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,6 +30,7 @@ struct PackCaisson {
   std::string name = "caisson";
   double x0 = 0, width = 0.4, height = 0.4, diameter = 0.02, mass = 280;  // m, kg per thickness
   double cog_dx = 0, cog_dy = 0;  // m: the centre of gravity from the rectangle's centre
+  double drawn_y0 = 0;            // m: the base as the case draws it (the flume's outline)
   double inertia = 0;             // kg m^2 (0: m (B^2 + H^2) / 12)
   int material = 0;
   std::vector<int> edges{0, 1, 2, 3};  // wet edges of the rectangle outline (panels.hpp)
@@ -66,9 +68,10 @@ struct PackResult {
   double deposit_time = 0, settle_time = 0;  // s simulated
   double highest_above = 0;                  // m: the largest height of a stone's centre above the profile
   bool at_rest = false;
-  double bed_x0 = 0, bed_x1 = 0;  // the bed wall's ends at base_level
-  int caisson = -1;               // its body index in sim, -1: none
-  double caisson_y0 = 0;          // m: where its base was set
+  double bed_x0 = 0, bed_x1 = 0;                 // the bed wall's ends at base_level
+  int caisson = -1;                              // its body index in sim, -1: none
+  double caisson_y0 = 0;                         // m: where its base was set
+  std::array<double, 3> caisson_drawn{0, 0, 0};  // its centre of gravity as the case draws it (x, y, theta)
   // The caisson while it settles, one row per 1 ms: t (s from its placing), x, y, theta, vx, vy, omega.
   std::vector<double> caisson_trace;
   double caisson_speed = 0;   // m/s: the largest speed of a point of the caisson over the last 0.05 s

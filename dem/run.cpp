@@ -183,6 +183,12 @@ class Output {
     file_.write("/pack/caisson_y0", std::span<const double>(&r.caisson_y0, 1), {}, "m");
     file_.write("/pack/caisson_trace", r.caisson_trace, {r.caisson_trace.size() / 7, 7},
                 "s, m, m, rad, m/s, m/s, rad/s");
+    // the centre of gravity as the case draws it and as settled (x, y, theta): the flume reads it
+    const Bodies& b = sim_.bodies();
+    const auto k = std::size_t(r.caisson);
+    const std::vector<double> pose{r.caisson_drawn[0], r.caisson_drawn[1], r.caisson_drawn[2], b.x[k], b.y[k],
+                                   b.theta[k]};
+    file_.write("/pack/caisson_pose", pose, {2, 3}, "m, m, rad");
     file_.write("/pack/caisson_speed", std::span<const double>(&r.caisson_speed, 1), {}, "m/s");
     file_.attribute("/pack", "caisson_energy", r.caisson_energy);
     file_.attribute("/pack", "caisson_at_rest", r.caisson_at_rest ? 1.0 : zero);
@@ -640,6 +646,7 @@ int pack_case(const cosim::RunOptions& o) {
     PackCaisson& pc = sp.caisson;
     pc.present = true, pc.name = b.text("name"), pc.x0 = b.real("x0"), pc.width = b.real("width");
     pc.height = b.real("height"), pc.diameter = b.real("diameter"), pc.mass = b.real("mass");
+    pc.drawn_y0 = b.real("y0");
     pc.material = case_material(b, base, "material");
     if (b.has("cog")) {
       if (b.reals("cog").size() != 2) b.fail("cog", "give [x, y]");

@@ -99,6 +99,9 @@ struct CaissonSpec {
   double u_max = 0, v_max = 0, period = 0;
   std::vector<double> series_t, series_u, series_v, series_omega;
   double max_displacement = 0.5;  // warn when the displacement passes this fraction of the smallest cell
+  // A coupled run from a `dem pack` file: the DEM's caisson settled from the drawn pose (dx, dy m,
+  // dtheta rad); the outline stays as drawn and the displacement check counts from the drawn pose.
+  std::array<double, 3> settled{0, 0, 0};
   bool stop_on_displacement = false;
 };
 

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "cosim/case.hpp"
@@ -215,6 +216,26 @@ void take_caisson_motion(const cosim::Case& c, Config& cfg) {
   cfg.caisson.motion = c.text("coupling.mode") == "two-way" ? "coupled" : "fixed";
 }
 
+/// A coupled run whose DEM starts from a `dem pack` file (dem.particles.file with /pack/caisson_pose:
+/// the caisson's centre of gravity as drawn and as settled, x, y, theta): the flume keeps its outline
+/// as drawn, on its cell faces (small displacements), and counts the DEM's displacement from the
+/// drawn pose: the settled offset plus the run's (CaissonSpec::settled). Returns the drawn pose
+/// (empty when there is no such file), which must be the flume's centre of gravity.
+std::optional<std::array<double, 3>> take_settled_pose(const cosim::Case& c, Config& cfg) {
+  if (!c.has("dem.particles")) return std::nullopt;
+  const std::string file = c.path_of("dem.particles.file");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return std::nullopt;  // the DEM names what is missing
+  std::ifstream in(file, std::ios::binary);
+  char head[8] = {};
+  if (!in.read(head, sizeof head) || std::string(head, 8) != std::string("\x89HDF\r\n\x1a\n", 8)) return std::nullopt;
+  if (!cosim::h5::exists(file, "/pack/caisson_pose")) return std::nullopt;
+  const std::vector<double> pose = cosim::h5::read(file, "/pack/caisson_pose", nullptr);
+  if (pose.size() != 6) c.fail("dem.particles.file", file + ": /pack/caisson_pose is not (2, 3) as dem pack writes it");
+  cfg.caisson.settled = {pose[3] - pose[0], pose[4] - pose[1], pose[5] - pose[2]};
+  return std::array<double, 3>{pose[0], pose[1], pose[2]};
+}
+
 /// The flume's side of a coupled run (DESIGN.md section 2): publish the panels and the stable
 /// step, then, window by window, take the DEM's caisson motion (two-way), step to the window's
 /// end exactly, hand over the panel pressures and write the /interface row of the window (the
@@ -258,12 +279,14 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
         const auto k = ep.caisson_in();
         vel = {k[3], k[4], k[5]};
         fl.set_caisson_motion(vel, {k[6], k[7], k[8]});
-        const double moved = std::hypot(k[0], k[1]), limit = spec.max_displacement * cell_min;
+        // from the drawn pose: a pack's settled offset (CaissonSpec::settled) and the run's displacement
+        const double moved = std::hypot(spec.settled[0] + k[0], spec.settled[1] + k[1]);
+        const double limit = spec.max_displacement * cell_min;
         if (moved > limit && !warned) {
           const std::string m = fmt::format(
-              "t = {:.6g} s: the DEM's caisson has moved {:.4g} m ({:.3g} of the smallest cell beside it, {:.4g} "
-              "m), past flume.caisson.max_displacement = {:g}: the flume keeps it in its cells (small "
-              "displacements)",
+              "t = {:.6g} s: the DEM's caisson has moved {:.4g} m from its drawn pose ({:.3g} of the smallest cell "
+              "beside it, {:.4g} m), past flume.caisson.max_displacement = {:g}: the flume keeps it in its cells "
+              "(small displacements)",
               w->t0, moved, moved / cell_min, cell_min, spec.max_displacement);
           if (spec.stop_on_displacement) throw cosim::RunError(m + " (flume.caisson.stop_on_displacement)");
           cosim::log_line(kProgram, false, "warning: " + m + "; warned once");
@@ -307,6 +330,7 @@ int run_case(const cosim::RunOptions& o) {
   const bool coupled = !o.attach.empty();
   Config cfg = config_from_case(c);
   if (coupled) take_caisson_motion(c, cfg);
+  const auto drawn = coupled ? take_settled_pose(c, cfg) : std::nullopt;
   check_grid_fits(c, cfg);
   auto log = [&](const std::string& m) { cosim::log_line(kProgram, o.quiet, m); };
 
@@ -326,6 +350,20 @@ int run_case(const cosim::RunOptions& o) {
     throw cosim::InputError(c.file() + ": " + m);
   }
   Flume& fl = *made;
+  if (drawn) {
+    const auto& cog = fl.caisson()->cog();
+    const auto& d = cfg.caisson.settled;
+    if (std::hypot((*drawn)[0] - cog[0], (*drawn)[1] - cog[1]) > 1e-6)
+      c.fail("dem.particles.file",
+             fmt::format("{}: its caisson was drawn with the centre of gravity at ({:.6g}, {:.6g}) m, the flume's "
+                         "caisson ({}) has it at ({:.6g}, {:.6g}) m: pack the mound of this case again (dem pack)",
+                         c.text("dem.particles.file"), (*drawn)[0], (*drawn)[1], c.where("flume.caisson.polygon"),
+                         cog[0], cog[1]));
+    log(
+        fmt::format("the DEM's caisson starts settled on its mound ({}): {:+.3g} mm, {:+.3g} mm, {:+.3g} mrad from "
+                    "the drawn pose; the flume keeps the outline as drawn and counts the displacement from it",
+                    c.text("dem.particles.file"), 1e3 * d[0], 1e3 * d[1], 1e3 * d[2]));
+  }
   const Grid& g = fl.grid();
   const double t_end = c.real("run.end_time");
   long open_cells = 0, cut_cells = 0, porous_cells = 0;
