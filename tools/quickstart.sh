@@ -46,6 +46,13 @@ if [[ $what == test ]]; then
   exec ctest --test-dir build -L 'unit|quick' --output-on-failure -j 2
 fi
 
+# the packed mound is committed (cases/takayama2004_mound.h5); packed again here if it is missing
+mound=cases/takayama2004_mound.h5
+if [[ ! -f $mound ]]; then
+  echo "== packing the mound of cases/takayama2004.toml into $mound (about 30 s)"
+  build/bin/dem pack cases/takayama2004.toml --quiet --out "$mound"
+fi
+
 run=runs/takayama2004
 echo "== running cases/takayama2004.toml into $run/"
 build/bin/coupler run cases/takayama2004.toml --out "$run"

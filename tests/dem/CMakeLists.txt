@@ -54,7 +54,8 @@ set_tests_properties(verify_dem_superquadric_search PROPERTIES LABELS verificati
 add_test(NAME bench_dem_superquadric COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_superquadric.sh ${CMAKE_BINARY_DIR}/bin/dem)
 set_tests_properties(bench_dem_superquadric PROPERTIES LABELS bench TIMEOUT 1800)
 
-# dem pack on a scaled-down mound, and a run started from its file (about 3 s).
+# dem pack on a scaled-down mound, runs started from its file, and the paper's case coupled for
+# 10 ms from its committed pack (about 15 s).
 cosim_add_test(NAME test_dem_pack SOURCES test_pack.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_pack PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
-add_dependencies(test_dem_pack dem)
+add_dependencies(test_dem_pack dem flume coupler)

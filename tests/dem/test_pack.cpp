@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "cosim/h5.hpp"
 #include "dem_cli.hpp"
 
@@ -164,6 +166,42 @@ TEST(Pack, CaissonSettlesOnThePackAndRunsStartFromItsPose) {
   EXPECT_LT(moved, 1e-5);
   EXPECT_LT(turned, 2e-5);
   EXPECT_LT(fastest, 1e-4);
+}
+
+// The paper's case runs on its committed pack (cases/takayama2004_mound.h5, from `dem pack
+// cases/takayama2004.toml`): the pack holds the caisson at rest (its fastest point below the
+// criterion's 1e-4 m/s) and drawn where the case draws it (the flume's centre of gravity (35, 0.6)
+// m, /pack/caisson_pose); a coupled run of 10 ms starts the DEM from the settled pose
+// (/caisson/position 0 at t = 0) and the flume reports the settled offset of the file, to the
+// 0.01 mm / 0.01 mrad of its log; a flume caisson drawn 1 cm off is refused, naming the file.
+TEST(Pack, PaperCaseRunsCoupledFromItsCommittedPack) {
+  const std::string pack = kSrc + "/cases/takayama2004_mound.h5";
+  const std::vector<double> pose = cosim::h5::read(pack, "/pack/caisson_pose", nullptr);
+  ASSERT_EQ(pose.size(), 6u);
+  EXPECT_NEAR(pose[0], 35.0, 1e-12);
+  EXPECT_NEAR(pose[1], 0.6, 1e-12);
+  EXPECT_LT(cosim::h5::read(pack, "/pack/caisson_speed", nullptr)[0], 1e-4);
+  const std::string paper = kSrc + "/cases/takayama2004.toml";
+  const Result r = sh(kBin + "/coupler run " + paper +
+                      " --set run.end_time=0.01 --set flume.output.fields_interval=0.01 --out " + kOut + "/paper");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("the caisson starts from its settled pose"), std::string::npos) << r.output;
+  const std::string offset =
+      fmt::format("{:+.3g} mm, {:+.3g} mm, {:+.3g} mrad from the drawn pose", 1e3 * (pose[3] - pose[0]),
+                  1e3 * (pose[4] - pose[1]), 1e3 * (pose[5] - pose[2]));
+  EXPECT_NE(r.output.find(offset), std::string::npos) << offset << "\n" << r.output;
+  const std::vector<double> pos = cosim::h5::read(kOut + "/paper/dem.h5", "/caisson/position", nullptr);
+  ASSERT_GE(pos.size(), 3u);
+  EXPECT_EQ(pos[0], 0.0);
+  EXPECT_EQ(pos[1], 0.0);
+  EXPECT_EQ(pos[2], 0.0);
+
+  const Result off = sh(kBin + "/coupler run " + paper +
+                        " --set run.end_time=0.01 --set flume.caisson.cog=[35.01,0.6] --out " + kOut + "/paper_off");
+  EXPECT_EQ(off.code, 2) << off.output;
+  EXPECT_NE(off.output.find("takayama2004_mound.h5: its caisson was drawn with the centre of gravity at (35, 0.6) m"),
+            std::string::npos)
+      << off.output;
 }
 
 }  // namespace
