@@ -748,6 +748,12 @@ std::vector<BadInput> classes() {
        .code = kBad,
        .fragments = {"dem.mound.crest_level = -0.2: must be above dem.mound.base_level = -0.1 (",
                      "sliding_block.toml:"}},
+      {.name = "still_water_without_water",  // the panels' still water needs a level
+       .exe = "dem",
+       .base = kSliding,
+       .sets = {"dem.panels.still_water=true"},
+       .code = kBad,
+       .fragments = {"dem.panels.still_water = true: needs [dem.water] (the still-water level)"}},
       {.name = "mound_unknown_material",
        .exe = "dem",
        .base = kSliding,
