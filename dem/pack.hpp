@@ -6,8 +6,12 @@
 //      under gravity with the case's contact law and dem.dt until nearly at rest (10 x the threshold);
 //   3. stones whose centre lies below base_level + fixed_layer D50 are fixed (a rough base);
 //   4. trimmed to the profile (stones whose centre lies above it are removed), the side walls
-//      removed, settled again until the kinetic energy per free stone is below
-//      rest_energy x m50 g D50 (m50 the mass of a stone of diameter D50).
+//      removed, settled again without damping until the kinetic energy per free stone is below
+//      rest_energy x m50 g D50 (m50 the mass of a stone of diameter D50);
+//   5. with a caisson: set on the highest stone under it and settled with the mound under its
+//      weight and the still water on its panels, damped (viscous, -damping m v: the equilibrium is
+//      the undamped one) until at rest, then 0.1 s undamped, at whose end the stones and the
+//      caisson (no point faster than caisson_rest_speed) must still be at rest.
 // The 2-D area porosity is 1 - (area of the stones' parts inside the trapezoid) / (trapezoid's
 // area), the stones' parts counted on a grid of cells D50 / 20 wide.
 // Units: SI. Stability: the case's dt check applies to the stones' pairs (run.cpp).
