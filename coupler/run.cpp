@@ -170,16 +170,7 @@ int run_case(const cosim::RunOptions& o) {
                   c.text("coupling.scheme"), c.text("coupling.mode"), settings.max_window, heartbeat));
 
   // A side is alive while its process has not ended; an ended one is reaped here at once.
-  auto alive = [&](Side s) {
-    Child& ch = children[static_cast<std::size_t>(s)];
-    if (!ch.running) return false;
-    int status = 0;
-    const pid_t r = waitpid(ch.pid, &status, WNOHANG);
-    if (r == 0) return true;
-    ch.running = false;
-    ch.status = r == ch.pid ? status : 0x100;
-    return false;
-  };
+  auto alive = [&](Side s) { return still_running(children[static_cast<std::size_t>(s)]); };
   Coordinator coord(seg, settings.scheme == 1 ? Scheme::Serial : Scheme::Parallel, settings.max_window, heartbeat,
                     alive);
   std::optional<WindowLog> record(std::in_place, (run_dir / "coupling.h5").string(), c);

@@ -17,6 +17,12 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
+double window_size(double proposal, double max_window, double t0, double t_end) {
+  double dt = std::min({proposal > 0 ? proposal : max_window, max_window, t_end - t0});
+  if (t_end - (t0 + dt) < 1e-9 * std::max(1.0, t_end)) dt = t_end - t0;
+  return dt;
+}
+
 Coordinator::Coordinator(Segment& segment, Scheme scheme, double max_window, double heartbeat_timeout_s,
                          std::function<bool(Side)> alive)
     : seg_(segment),
@@ -79,10 +85,7 @@ WindowReport Coordinator::run_window(double t0, double t_end) {
   Header& h = seg_.header();
   SideBlock& flume = h.side[0];
   SideBlock& dem = h.side[1];
-  double proposal = flume.proposed_dt > 0 ? flume.proposed_dt : max_window_;
-  double dt = std::min({proposal, max_window_, t_end - t0});
-  // Do not leave a sliver of a window at the end.
-  if (t_end - (t0 + dt) < 1e-9 * std::max(1.0, t_end)) dt = t_end - t0;
+  const double dt = window_size(flume.proposed_dt, max_window_, t0, t_end);
   h.window_start = t0;
   h.window_end = t0 + dt;
   h.window_seq.fetch_add(1);
@@ -114,6 +117,18 @@ WindowReport Coordinator::run_window(double t0, double t_end) {
       scheme_ == Scheme::Parallel ? std::max(r.flume_seconds, r.dem_seconds) : r.flume_seconds + r.dem_seconds;
   r.exchange_seconds = std::max(0.0, total - busy);
   return r;
+}
+
+void Coordinator::check_sides() {
+  for (Side s : {Side::Flume, Side::Dem}) {
+    check_error(s);
+    if (!alive_(s)) {
+      check_error(s);  // it may have failed just before it ended
+      throw PartnerFailed{s, "the process ended in the middle of a window"};
+    }
+    const double silent = (monotonic_ns() - seg_.header().side[static_cast<int>(s)].heartbeat_ns.load()) * 1e-9;
+    if (silent > timeout_s_) throw PartnerFailed{s, fmt::format("no heartbeat for {} s (hung?)", timeout_s_)};
+  }
 }
 
 void Coordinator::finish() {

@@ -18,6 +18,10 @@ namespace coupler {
 
 enum class Scheme { Parallel, Serial };
 
+/// The next window's size from t0: min(the flume's proposal (max_window when it has none yet),
+/// max_window, what is left of the run), without leaving a sliver of a window at the end.
+double window_size(double proposal, double max_window, double t0, double t_end);
+
 struct WindowReport {
   double t_end = 0, dt = 0;
   std::uint32_t substeps = 0, iterations = 1;
@@ -44,6 +48,9 @@ class Coordinator {
   void wait_ready(double timeout_s);
   /// Open, run and close one window starting at t0; the run ends at t_end.
   WindowReport run_window(double t0, double t_end);
+  /// The supervision of a side off the data path: throws PartnerFailed when a side reported an
+  /// error, has ended, or has beaten no heartbeat for the timeout.
+  void check_sides();
   /// The last window is done: solvers finalise and exit.
   void finish();
   /// Stop the run (a failure elsewhere, a signal): solvers flush and exit.

@@ -49,6 +49,16 @@ std::string describe_status(int status) {
   return "ended";
 }
 
+bool still_running(Child& c) {
+  if (!c.running) return false;
+  int status = 0;
+  const pid_t r = waitpid(c.pid, &status, WNOHANG);
+  if (r == 0) return true;
+  c.running = false;
+  c.status = r == c.pid ? status : 0x100;  // not our child any more (ECHILD): as "exit 1"
+  return false;
+}
+
 int supervise(std::vector<Child>& children, double grace_s) {
   int first_failed = -1;
   bool stopping = false;

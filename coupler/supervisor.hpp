@@ -19,6 +19,9 @@ std::string own_bin_dir();
 /// Start `exe` with `args`; stdout and stderr are inherited, so their log lines reach the user.
 Child spawn(const std::string& name, const std::string& exe, const std::vector<std::string>& args);
 
+/// Whether the child still runs; an ended one is reaped at once (its status kept).
+bool still_running(Child& c);
+
 /// Wait until every child has ended. When one fails (non-zero exit or a signal), or when the
 /// coupler gets SIGINT/SIGTERM, the others get SIGTERM, so that they flush their files and stop;
 /// past `grace_s` seconds they get SIGKILL. Returns the index of the first child that failed, or -1.

@@ -7,3 +7,8 @@ cosim_add_test(NAME test_coupled_run SOURCES test_coupled_run.cpp LIBS cosim_sha
 target_include_directories(test_coupled_run PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_coupled_run PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_coupled_run coupler flume dem)
+
+# The bare shared-memory round trip, beside `coupler bench` (tests/coupler/bench_exchange.sh).
+add_executable(bench_shm_floor bench_shm_floor.cpp)
+target_link_libraries(bench_shm_floor PRIVATE cosim_flags)
+set_target_properties(bench_shm_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

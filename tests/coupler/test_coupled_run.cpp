@@ -205,9 +205,10 @@ struct Fault {
   std::string output, pid;
   double seconds;
 };
-Fault fault_run(const std::string& name, const std::string& sets, const std::string& action) {
+Fault fault_run(const std::string& name, const std::string& sets, const std::string& action,
+                const std::string& launcher = "") {
   const auto t0 = std::chrono::steady_clock::now();
-  const Result r = sh("(" + coupler_run(name, "--set run.end_time=30 " + sets) +
+  const Result r = sh("(" + launcher + coupler_run(name, "--set run.end_time=30 " + sets) +
                       " & pid=$!; for i in $(seq 100); do sleep 0.2; [ -s " + kOut + "/" + name +
                       "/coupling.h5 ] && break; done; sleep 1; " + action + "; wait $pid; echo exit=$? pid=$pid)");
   const std::size_t at = r.output.find("pid=");
@@ -248,6 +249,31 @@ TEST(Faults, SigtermStopsTheRunWith143) {
   EXPECT_GT(rows("term/dem.h5", "/caisson/time").size(), 0u);
   EXPECT_GT(rows("term/flume.h5", "/interface/time").size(), 0u);
   EXPECT_GT(rows("term/coupling.h5", "/windows/time").size(), 0u);
+}
+
+// Ctrl-C (DESIGN.md section 2): SIGINT to the coupler alone, and to its whole process group as a
+// terminal sends it (the coupler in a session of its own, so that the group is the run's three
+// processes): exit 130, both sides' files flushed and readable, no segment left.
+TEST(Faults, CtrlCStopsTheRunWith130) {
+  struct Way {
+    std::string name, action, launcher;
+  };
+  for (const Way& w : {Way{"int", "kill -INT $pid", ""}, Way{"int_group", "kill -INT -- -$pid", "setsid "}}) {
+    const Fault f = fault_run(w.name, "", w.action, w.launcher);
+    EXPECT_NE(f.output.find("exit=130"), std::string::npos) << w.name << ": " << f.output;
+    EXPECT_EQ(leftover_segments(f.pid), 0) << w.name;
+    EXPECT_LT(f.seconds, 25.0) << w.name;  // stopped, not run to its end (30 s of waves) nor SIGKILLed
+    const auto caisson = rows(w.name + "/dem.h5", "/caisson/time");
+    const auto interface = rows(w.name + "/flume.h5", "/interface/time");
+    const auto windows = rows(w.name + "/coupling.h5", "/windows/time");
+    ASSERT_GT(caisson.size(), 0u) << w.name;
+    ASSERT_GT(interface.size(), 0u) << w.name;
+    ASSERT_GT(windows.size(), 0u) << w.name;
+    EXPECT_LT(windows.back(), 30.0) << w.name;
+    // every window the coupler recorded was flushed by the flume too (a row at its end)
+    EXPECT_GE(interface.size() + 1, windows.size()) << w.name;
+    EXPECT_TRUE(std::filesystem::exists(kOut + "/" + w.name + "/run.h5")) << w.name;
+  }
 }
 
 }  // namespace

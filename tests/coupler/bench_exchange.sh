@@ -1,0 +1,46 @@
+#!/bin/bash
+# The window round trip at 8, 512 and 8192 panels, as a Markdown table (microseconds, median /
+# p99, a window = N pressures one way and N velocities u, v back, every value checked):
+#   coupler bench, window logic in the coupler process (`--layout coordinator`, as `coupler run`);
+#   coupler bench, window logic in the solvers (`--layout in-solver`, the coupler supervising);
+#   the floor: two processes, one shared mapping, a bounded spin then a futex (bench_shm_floor);
+#   preCICE 3.4.1 (sockets on loopback), when PRECICE_PINGPONG names a build of a two-participant
+#   ping-pong (same payload check, one scalar per vertex each way) and PRECICE_CONFIG its
+#   configuration; the scheme's explicit variant (serial-explicit / parallel-explicit).
+# The load average (1, 5, 15 min) is printed before and after: the 2 cores are shared.
+# usage: bench_exchange.sh [BUILD_DIR=build] [SCHEME=parallel] [WINDOWS=20000]
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")" && pwd); SRC=$(cd "$HERE/../.." && pwd)
+BUILD=${1:-$SRC/build}; SCHEME=${2:-parallel}; WINDOWS=${3:-20000}
+COUPLER=$BUILD/bin/coupler; FLOOR=$BUILD/tests/bench_shm_floor
+WORK=$(mktemp -d /tmp/coupler_bench.XXXXXX); trap 'rm -rf "$WORK"' EXIT
+
+cell() { sed -n 's/^panels [0-9]* median_us \([0-9.]*\) p99_us \([0-9.]*\)$/\1 \2/p'; }
+precice() {  # n -> "median p99" of preCICE's window, A's view
+  [ -x "${PRECICE_PINGPONG:-}" ] && [ -f "${PRECICE_CONFIG:-}" ] || { echo "- -"; return; }
+  local n=$1 run=$WORK/precice warm=2000
+  rm -rf "$run"; mkdir -p "$run"
+  sed -e "s/<max-time-windows value=\"[0-9]*\"/<max-time-windows value=\"$((warm + WINDOWS + 1))\"/" \
+      -e "s/serial-explicit/$SCHEME-explicit/g" "$PRECICE_CONFIG" > "$run/precice-config.xml"
+  (cd "$run" && "$PRECICE_PINGPONG" --config precice-config.xml --participant B --n "$n" > B.out 2> B.err) &
+  local b=$!
+  (cd "$run" && "$PRECICE_PINGPONG" --config precice-config.xml --participant A --n "$n" --warmup $warm \
+      --scheme "$SCHEME" 2> A.err) | awk -F'\t' '$2 ~ /-window$/ {print $7, $9}'
+  wait $b
+}
+fmt() { echo "$1 / $2"; }
+ratio() { /usr/bin/python3 -c "import sys; a, b = sys.argv[1:]; print('-' if '-' in (a, b) else f'{float(a) / float(b):.1f}')" "$1" "$2"; }
+
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg); scheme $SCHEME; $WINDOWS windows timed"
+echo
+echo "| panels | coupler, coordinator layout | coupler, in-solver layout | floor (2 processes, shm) | preCICE 3.4.1 ($SCHEME-explicit) | preCICE / in-solver | in-solver / floor |"
+echo "|---|---|---|---|---|---|---|"
+for n in 8 512 8192; do
+  read -r cm cp < <("$COUPLER" bench --panels $n --windows "$WINDOWS" --scheme "$SCHEME" --layout coordinator | cell)
+  read -r im ip < <("$COUPLER" bench --panels $n --windows "$WINDOWS" --scheme "$SCHEME" --layout in-solver | cell)
+  read -r fm fp < <("$FLOOR" --panels $n --windows "$WINDOWS" | cell)
+  read -r pm pp < <(precice $n)
+  echo "| $n | $(fmt "$cm" "$cp") | $(fmt "$im" "$ip") | $(fmt "$fm" "$fp") | $(fmt "$pm" "$pp") | $(ratio "$pm" "$im") | $(ratio "$im" "$fm") |"
+done
+echo
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
