@@ -258,7 +258,7 @@ TEST(Faults, CtrlCStopsTheRunWith130) {
   struct Way {
     std::string name, action, launcher;
   };
-  for (const Way& w : {Way{"int", "kill -INT $pid", ""}, Way{"int_group", "kill -INT -- -$pid", "setsid "}}) {
+  for (const Way& w : {Way{"int", "kill -INT $pid", ""}, Way{"int_group", "kill -INT -$pid", "setsid "}}) {
     const Fault f = fault_run(w.name, "", w.action, w.launcher);
     EXPECT_NE(f.output.find("exit=130"), std::string::npos) << w.name << ": " << f.output;
     EXPECT_EQ(leftover_segments(f.pid), 0) << w.name;
