@@ -33,7 +33,8 @@ struct Options {
   long windows = 20000;
   std::string scheme = "parallel", layout = "coordinator";
   double heartbeat_timeout = 5.0;
-  std::string fault;  // stand-ins only: "fails", "dies", "hangs" at window kFaultWindow
+  double flume_us = 0, dem_us = 0;  // work per window (a busy loop), to model a solver's window
+  std::string fault;                // stand-ins only: "fails", "dies", "hangs" at window kFaultWindow
   std::string side, segment, samples;
 };
 constexpr std::uint64_t kFaultWindow = 100;
@@ -49,6 +50,12 @@ std::vector<double> stand_in_panels(std::uint32_t n) {
   std::vector<double> rows;
   for (std::uint32_t i = 0; i < n; ++i) rows.insert(rows.end(), {0.01 * i, 0.0, 0.0, 1.0, 0.01});
   return rows;
+}
+
+/// A solver's work in a window, modelled: the core kept busy for `us` microseconds.
+void busy(double us) {
+  const std::int64_t until = monotonic_ns() + static_cast<std::int64_t>(us * 1e3);
+  while (monotonic_ns() < until) {}
 }
 
 /// The DEM's misbehaviour at kFaultWindow (for the fault checks of a layout).
@@ -70,6 +77,7 @@ int stand_in_dem(const Options& o, Endpoint& ep) {
     const auto p = ep.pressure_in();
     const auto v = ep.velocity_out();
     const bool check = w->seq > lag;
+    busy(o.dem_us);
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (check && p[i] != pressure_of(w->seq - lag, i))
         throw cosim::RunError(fmt::format("stand-in dem: window {}: panel {} has pressure {}, expected {}", w->seq, i,
@@ -151,6 +159,7 @@ int stand_in_flume(const Options& o, Endpoint& ep) {
   starts.reserve(std::size_t(o.windows + warmup_of(o.windows)) + 1);
   auto window = [&](const Endpoint::Window& w) {
     starts.push_back(monotonic_ns());
+    busy(o.flume_us);
     flume_window(ep, w.seq, lag);
     ep.finish_window(kWindow, 0.0);
   };
@@ -209,7 +218,11 @@ std::vector<std::string> stand_in_args(const Options& o, const std::string& side
                              "--layout",
                              o.layout,
                              "--samples",
-                             samples};
+                             samples,
+                             "--flume-us",
+                             std::to_string(o.flume_us),
+                             "--dem-us",
+                             std::to_string(o.dem_us)};
   if (!o.fault.empty() && side == "dem") a.insert(a.end(), {"--fault", o.fault});
   return a;
 }
@@ -301,6 +314,12 @@ int bench_main(int argc, char** argv) {
           ->capture_default_str();
       c->add_option("--layout", o.layout, "Where the window logic runs")
           ->check(CLI::IsMember({"coordinator", "in-solver"}))
+          ->capture_default_str();
+      c->add_option("--flume-us", o.flume_us, "Work of the flume's side per window (us of a busy loop)")
+          ->check(CLI::Range(0.0, 1e6))
+          ->capture_default_str();
+      c->add_option("--dem-us", o.dem_us, "Work of the DEM's side per window (us of a busy loop)")
+          ->check(CLI::Range(0.0, 1e6))
           ->capture_default_str();
       c->add_option("--fault", o.fault, "The DEM stand-in fails, dies or hangs at window 100")
           ->check(CLI::IsMember({"fails", "dies", "hangs"}));
