@@ -34,7 +34,7 @@ struct Options {
   std::string scheme = "parallel", layout = "coordinator";
   double heartbeat_timeout = 5.0;
   double flume_us = 0, dem_us = 0;  // work per window (a busy loop), to model a solver's window
-  std::string fault;                // stand-ins only: "fails", "dies", "hangs" at window kFaultWindow
+  std::string fault;                // the DEM stand-in "fails", "dies", "hangs" or "corrupts" at window kFaultWindow
   std::string side, segment, samples;
 };
 constexpr std::uint64_t kFaultWindow = 100;
@@ -59,7 +59,7 @@ void busy(double us) {
 }
 
 /// The DEM's misbehaviour at kFaultWindow (for the fault checks of a layout).
-void misbehave(Endpoint& ep, const std::string& fault) {
+void misbehave(const std::string& fault) {
   if (fault == "fails") throw cosim::RunError("stand-in fault: a reported error");
   if (fault == "dies") _exit(3);
   if (fault == "hangs")  // no heartbeat any more; a signal still stops it
@@ -67,13 +67,12 @@ void misbehave(Endpoint& ep, const std::string& fault) {
       cosim::check_interrupt();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-  (void)ep;
 }
 
 int stand_in_dem(const Options& o, Endpoint& ep) {
   const std::uint64_t lag = o.scheme == "serial" ? 0 : 1;  // windows between the flume's write and our read
   while (auto w = ep.next_window()) {
-    if (w->seq == kFaultWindow && !o.fault.empty()) misbehave(ep, o.fault);
+    if (w->seq == kFaultWindow && !o.fault.empty()) misbehave(o.fault);
     const auto p = ep.pressure_in();
     const auto v = ep.velocity_out();
     const bool check = w->seq > lag;
@@ -84,6 +83,7 @@ int stand_in_dem(const Options& o, Endpoint& ep) {
                                           p[i], pressure_of(w->seq - lag, i)));
       v[2 * i] = p[i] + 0.5, v[2 * i + 1] = -p[i];
     }
+    if (w->seq == kFaultWindow && o.fault == "corrupts") v[0] += 1;  // the flume's check must see it
     ep.finish_window(0.0, 0.0, 1);
   }
   return ep.state() == RunState::Finished ? cosim::kExitOk : cosim::kExitRunFailed;
@@ -321,8 +321,8 @@ int bench_main(int argc, char** argv) {
       c->add_option("--dem-us", o.dem_us, "Work of the DEM's side per window (us of a busy loop)")
           ->check(CLI::Range(0.0, 1e6))
           ->capture_default_str();
-      c->add_option("--fault", o.fault, "The DEM stand-in fails, dies or hangs at window 100")
-          ->check(CLI::IsMember({"fails", "dies", "hangs"}));
+      c->add_option("--fault", o.fault, "The DEM stand-in fails, dies, hangs or corrupts a velocity at window 100")
+          ->check(CLI::IsMember({"fails", "dies", "hangs", "corrupts"}));
     };
     auto* b = app.add_subcommand("bench", "Time the window round trip between two stand-in solvers");
     common(b);

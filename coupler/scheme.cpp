@@ -120,12 +120,15 @@ WindowReport Coordinator::run_window(double t0, double t_end) {
 }
 
 void Coordinator::check_sides() {
-  for (Side s : {Side::Flume, Side::Dem}) {
-    check_error(s);
+  // Errors first, of both sides: a side that stops because its partner failed may end before the
+  // coordinator looks, and the partner's message is the cause.
+  for (Side s : {Side::Flume, Side::Dem}) check_error(s);
+  for (Side s : {Side::Flume, Side::Dem})
     if (!alive_(s)) {
-      check_error(s);  // it may have failed just before it ended
+      for (Side e : {Side::Flume, Side::Dem}) check_error(e);  // one may have failed just before it ended
       throw PartnerFailed{s, "the process ended in the middle of a window"};
     }
+  for (Side s : {Side::Flume, Side::Dem}) {
     const double silent = (monotonic_ns() - seg_.header().side[static_cast<int>(s)].heartbeat_ns.load()) * 1e-9;
     if (silent > timeout_s_) throw PartnerFailed{s, fmt::format("no heartbeat for {} s (hung?)", timeout_s_)};
   }

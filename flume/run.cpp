@@ -283,8 +283,9 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
       fl.caisson()->normal_velocity(vel, wn);
       double power = 0;
       for (std::size_t i = 0; i < wn.size(); ++i) power -= p_now[i] * wn[i] * fl.caisson()->panels()[i].length;
-      ep.finish_window(proposal(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0,
-                       power);
+      // the stable step for the next window (a scan of the grid: the flume's work, timed with its window)
+      const double next = proposal();
+      ep.finish_window(next, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0, power);
     }
     if (ep.state() != coupler::RunState::Finished)
       throw cosim::RunError(

@@ -12,3 +12,9 @@ add_dependencies(test_coupled_run coupler flume dem)
 add_executable(bench_shm_floor bench_shm_floor.cpp)
 target_link_libraries(bench_shm_floor PRIVATE cosim_flags)
 set_target_properties(bench_shm_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# `coupler bench` in both layouts: the payload of every window, and faults (a few seconds).
+cosim_add_test(NAME test_bench_layouts SOURCES test_bench_layouts.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
+target_include_directories(test_bench_layouts PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
+target_compile_definitions(test_bench_layouts PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_bench_layouts coupler)
