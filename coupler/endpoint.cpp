@@ -13,9 +13,11 @@ namespace coupler {
 Endpoint::Endpoint(const std::string& segment_name, Side side, double timeout_s)
     : seg_(Segment::attach(segment_name)), side_(side), timeout_s_(timeout_s), parent_(getppid()) {
   me_ = &seg_.header().side[static_cast<int>(side)];
+  // The first beat before `attached`: the coordinator, once it sees both sides attached, takes a
+  // side without a beat for silent (a side preempted between the two was declared hung).
+  heartbeat();
   if (me_->attached.exchange(1) != 0)
     throw cosim::RunError(fmt::format("segment {}: a {} is attached already", segment_name, side_name(side)));
-  heartbeat();
 }
 
 Endpoint::~Endpoint() = default;
