@@ -7,11 +7,13 @@
 #   preCICE 3.4.1 (sockets on loopback), when PRECICE_PINGPONG names a build of a two-participant
 #   ping-pong (same payload check, one scalar per vertex each way) and PRECICE_CONFIG its
 #   configuration; the scheme's explicit variant (serial-explicit / parallel-explicit).
-# The load average (1, 5, 15 min) is printed before and after: the 2 cores are shared.
-# usage: bench_exchange.sh [BUILD_DIR=build] [SCHEME=parallel] [WINDOWS=20000]
+# The load average (1, 5, 15 min) is printed before and after: the 2 cores are shared, and a
+# woken process that finds them busy waits up to a scheduler tick (4 ms here), so each cell is the
+# run with the lowest median of REPEATS runs, the four kinds interleaved.
+# usage: bench_exchange.sh [BUILD_DIR=build] [SCHEME=parallel] [WINDOWS=20000] [REPEATS=3]
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd); SRC=$(cd "$HERE/../.." && pwd)
-BUILD=${1:-$SRC/build}; SCHEME=${2:-parallel}; WINDOWS=${3:-20000}
+BUILD=${1:-$SRC/build}; SCHEME=${2:-parallel}; WINDOWS=${3:-20000}; REPEATS=${4:-3}
 COUPLER=$BUILD/bin/coupler; FLOOR=$BUILD/tests/bench_shm_floor
 WORK=$(mktemp -d /tmp/coupler_bench.XXXXXX); trap 'rm -rf "$WORK"' EXIT
 
@@ -31,15 +33,23 @@ precice() {  # n -> "median p99" of preCICE's window, A's view
 fmt() { echo "$1 / $2"; }
 ratio() { /usr/bin/python3 -c "import sys; a, b = sys.argv[1:]; print('-' if '-' in (a, b) else f'{float(a) / float(b):.1f}')" "$1" "$2"; }
 
-echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg); scheme $SCHEME; $WINDOWS windows timed"
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg); scheme $SCHEME; $WINDOWS windows timed; best median of $REPEATS runs"
 echo
 echo "| panels | coupler, coordinator layout | coupler, in-solver layout | floor (2 processes, shm) | preCICE 3.4.1 ($SCHEME-explicit) | preCICE / in-solver | in-solver / floor |"
 echo "|---|---|---|---|---|---|---|"
+best() {  # "median p99" lines -> the one with the lowest median ("- -" if none)
+  sort -g | head -1 | grep . || echo "- -"
+}
 for n in 8 512 8192; do
-  read -r cm cp < <("$COUPLER" bench --panels $n --windows "$WINDOWS" --scheme "$SCHEME" --layout coordinator | cell)
-  read -r im ip < <("$COUPLER" bench --panels $n --windows "$WINDOWS" --scheme "$SCHEME" --layout in-solver | cell)
-  read -r fm fp < <("$FLOOR" --panels $n --windows "$WINDOWS" | cell)
-  read -r pm pp < <(precice $n)
+  : > "$WORK/c"; : > "$WORK/i"; : > "$WORK/f"; : > "$WORK/p"
+  for _ in $(seq "$REPEATS"); do
+    "$COUPLER" bench --panels $n --windows "$WINDOWS" --scheme "$SCHEME" --layout coordinator | cell >> "$WORK/c"
+    "$COUPLER" bench --panels $n --windows "$WINDOWS" --scheme "$SCHEME" --layout in-solver | cell >> "$WORK/i"
+    "$FLOOR" --panels $n --windows "$WINDOWS" | cell >> "$WORK/f"
+    precice $n | grep -v -- - >> "$WORK/p" || true
+  done
+  read -r cm cp < <(best < "$WORK/c"); read -r im ip < <(best < "$WORK/i")
+  read -r fm fp < <(best < "$WORK/f"); read -r pm pp < <(best < "$WORK/p")
   echo "| $n | $(fmt "$cm" "$cp") | $(fmt "$im" "$ip") | $(fmt "$fm" "$fp") | $(fmt "$pm" "$pp") | $(ratio "$pm" "$im") | $(ratio "$im" "$fm") |"
 done
 echo
