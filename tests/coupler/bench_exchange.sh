@@ -7,6 +7,8 @@
 #   preCICE 3.4.1 (sockets on loopback), when PRECICE_PINGPONG names a build of a two-participant
 #   ping-pong (same payload check, one scalar per vertex each way) and PRECICE_CONFIG its
 #   configuration; the scheme's explicit variant (serial-explicit / parallel-explicit).
+# A second table: the same exchange with each side's window work modelled (a busy loop; FLUME_US,
+# DEM_US), what each layout adds to a window of the small coupled case.
 # The load average (1, 5, 15 min) is printed before and after: the 2 cores are shared, and a
 # woken process that finds them busy waits up to a scheduler tick (4 ms here), so each cell is the
 # run with the lowest median of REPEATS runs, the four kinds interleaved.
@@ -51,6 +53,27 @@ for n in 8 512 8192; do
   read -r cm cp < <(best < "$WORK/c"); read -r im ip < <(best < "$WORK/i")
   read -r fm fp < <(best < "$WORK/f"); read -r pm pp < <(best < "$WORK/p")
   echo "| $n | $(fmt "$cm" "$cp") | $(fmt "$im" "$ip") | $(fmt "$fm" "$fp") | $(fmt "$pm" "$pp") | $(ratio "$pm" "$im") | $(ratio "$im" "$fm") |"
+done
+
+# The same with each side's window modelled as in cases/verification/coupled_caisson.toml (80
+# panels; the flume ~3 ms of work a window, the DEM ~0.13 ms): what the layout adds to a window.
+FLUME_US=${FLUME_US:-3000}; DEM_US=${DEM_US:-130}; MODEL_WINDOWS=${MODEL_WINDOWS:-1000}
+echo
+echo "With work: 80 panels, the flume $FLUME_US us and the DEM $DEM_US us a window, $MODEL_WINDOWS windows; load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo
+echo "| scheme | layout | window, median / p99 (us) | added to the window's work (median, us) |"
+echo "|---|---|---|---|"
+for scheme in parallel serial; do
+  for layout in coordinator in-solver; do
+    : > "$WORK/m"
+    for _ in $(seq "$REPEATS"); do
+      "$COUPLER" bench --panels 80 --windows "$MODEL_WINDOWS" --scheme $scheme --layout $layout \
+          --flume-us "$FLUME_US" --dem-us "$DEM_US" | cell >> "$WORK/m"
+    done
+    read -r mm mp < <(best < "$WORK/m")
+    work=$FLUME_US; [ $scheme = serial ] && work=$((FLUME_US + DEM_US))
+    echo "| $scheme | $layout | $(fmt "$mm" "$mp") | $(/usr/bin/python3 -c "print(f'{$mm - $work:.0f}')") |"
+  done
 done
 echo
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
