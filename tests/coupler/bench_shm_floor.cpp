@@ -6,8 +6,9 @@
 // with a futex; the writer wakes the futex only when the other side sleeps.
 //
 //   bench_shm_floor --panels N [--windows W] [--spin-us S]
-// Prints `panels N median_us M p99_us P` (A's view, per round trip; a tenth of the windows, at
-// least 200, dropped first). Exit 3 on a payload mismatch.
+// Both sides are children of a process that only waits, as the coupler's solvers are. Prints
+// `panels N median_us M p99_us P` (A's view, per round trip; a tenth of the windows, at least 200,
+// dropped first). Exit 3 on a payload mismatch.
 #include <linux/futex.h>
 #include <sys/mman.h>
 #include <sys/syscall.h>
@@ -90,12 +91,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const long warmup = std::max(200L, windows / 10), total = windows + warmup;
-  const std::size_t bytes = sizeof(Shared) + 3 * n * sizeof(double);
+  // the two sides' buffers, then A's timings (read by the parent once both sides have ended)
+  const std::size_t bytes = sizeof(Shared) + (3 * n + std::size_t(total)) * sizeof(double);
   void* mem = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (mem == MAP_FAILED) return 1;
   auto* sh = new (mem) Shared();
   double* to_b = reinterpret_cast<double*>(static_cast<char*>(mem) + sizeof(Shared));
   double* to_a = to_b + n;
+  double* timed = to_a + 2 * n;
   const auto spin_ns = static_cast<std::int64_t>(spin_us * 1e3);
 
   const pid_t b = fork();
@@ -113,25 +116,29 @@ int main(int argc, char** argv) {
     }
     _exit(0);
   }
-  std::vector<double> us;
-  us.reserve(std::size_t(total));
-  int rc = 0;
-  for (std::uint32_t k = 1; k <= std::uint32_t(total) && rc == 0; ++k) {
-    const std::int64_t t0 = now_ns();
-    for (std::size_t i = 0; i < n; ++i) to_b[i] = value(k, i);
-    publish(sh->to_b, k);
-    await(sh->to_a, k, spin_ns);
-    for (std::size_t i = 0; i < n; ++i)
-      if (to_a[2 * i] != value(k, i) + 0.5 || to_a[2 * i + 1] != -value(k, i)) rc = 3;
-    us.push_back(double(now_ns() - t0) * 1e-3);
+  // Side A is a child too, started as B was: the two sides are placed by the scheduler as the
+  // coupler's two solvers are (started by a parent that only waits), not one beside its parent.
+  const pid_t a = fork();
+  if (a == 0) {
+    for (std::uint32_t k = 1; k <= std::uint32_t(total); ++k) {
+      const std::int64_t t0 = now_ns();
+      for (std::size_t i = 0; i < n; ++i) to_b[i] = value(k, i);
+      publish(sh->to_b, k);
+      await(sh->to_a, k, spin_ns);
+      for (std::size_t i = 0; i < n; ++i)
+        if (to_a[2 * i] != value(k, i) + 0.5 || to_a[2 * i + 1] != -value(k, i)) _exit(3);
+      timed[k - 1] = double(now_ns() - t0) * 1e-3;
+    }
+    _exit(0);
   }
-  int status = 0;
-  waitpid(b, &status, 0);
-  if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  int sa = 0, sb = 0;
+  waitpid(a, &sa, 0);
+  waitpid(b, &sb, 0);
+  if (!WIFEXITED(sa) || WEXITSTATUS(sa) != 0 || !WIFEXITED(sb) || WEXITSTATUS(sb) != 0) {
     std::fprintf(stderr, "bench_shm_floor: payload mismatch\n");
     return 3;
   }
-  us.erase(us.begin(), us.begin() + warmup);
+  std::vector<double> us(timed + warmup, timed + total);
   std::sort(us.begin(), us.end());
   auto q = [&](double f) {
     return us[std::min(us.size() - 1, static_cast<std::size_t>(f * double(us.size() - 1) + 0.5))];
