@@ -13,3 +13,10 @@ target_link_libraries(coupler_core PUBLIC coupler_transport cosim_schema cosim_s
 
 add_executable(coupler main.cpp)
 target_link_libraries(coupler PRIVATE coupler_core CLI11::CLI11 cosim_flags)
+
+# `coupler study`: sweeps of runs, error against wall time (its metric and plot are in tools/).
+add_library(coupler_study STATIC study.cpp)
+target_include_directories(coupler_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(coupler_study PUBLIC coupler_core cosim_schema cosim_shared toml11::toml11 cosim_flags)
+target_compile_definitions(coupler_study PRIVATE COSIM_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
+target_link_libraries(coupler PRIVATE coupler_study)

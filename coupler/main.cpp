@@ -1,10 +1,28 @@
 // coupler: starts flume and dem as child processes and runs a case end to end.
+#include <CLI/CLI.hpp>
+
 #include "cosim/cli.hpp"
 #include "run.hpp"
+#include "study.hpp"
 
 int main(int argc, char** argv) {
-  return cosim::cli_main(
-      "coupler", "Runs the flume and the DEM of a case as two coupled processes.", argc, argv,
-      {{"run", "Run a case: starts flume and dem from the same bin/ folder; writes RUN/run.h5.",
-        [](const cosim::RunOptions& o) { return coupler::run_case(o); }, false, false, "run", true}});
+  bool quick = false;
+  int jobs = 1;
+  cosim::Subcommand study{
+      "study",
+      "Run a study file (cases/studies/): a sweep of runs, each one's error against its wall time; writes "
+      "DIR/study.csv, study.md, study.png (DIR: --out, default runs/studies/NAME).",
+      [&](const cosim::RunOptions& o) { return coupler::study::run_study(o, quick, jobs); },
+      false,
+      false,
+      "",
+      true};
+  study.more_options = [&](CLI::App& c) {
+    c.add_flag("--quick", quick, "The quick variant: each sweep's quick values and study.quick_set");
+    c.add_option("--jobs,-j", jobs, "Runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
+  };
+  return cosim::cli_main("coupler", "Runs the flume and the DEM of a case as two coupled processes.", argc, argv,
+                         {{"run", "Run a case: starts flume and dem from the same bin/ folder; writes RUN/run.h5.",
+                           [](const cosim::RunOptions& o) { return coupler::run_case(o); }, false, false, "run", true},
+                          study});
 }

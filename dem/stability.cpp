@@ -32,6 +32,24 @@ StabilityReport stability_report(const Scene& s) {
       const auto b = static_cast<std::size_t>(p.body[i]);
       body_reach[b] = std::max(body_reach[b], std::hypot(B.member_dx[i], B.member_dy[i]) + p.radius[i]);
     }
+  // A body on a flat wall rests on every member of that side at once: their springs act in
+  // parallel on its mass, so each contact sees the body's mass over their number. Counted per
+  // body as the most members level with the outline on one of the four sides of the body frame
+  // (within a hundredth of their radius). Without it the caisson of 280 kg on 39 members of
+  // 0.02 m at 0.2 of the one-contact step gained energy and bounced (cases/stability/stiff_contact.toml).
+  std::vector<int> side_members(B.size(), 1);
+  for (std::size_t b = 0; b < B.size(); ++b)
+    for (const auto [ex, ey] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+      double reach = -kInf;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.body[i] == static_cast<int>(b))
+          reach = std::max(reach, ex * B.member_dx[i] + ey * B.member_dy[i] + p.radius[i]);
+      int n = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        n += p.body[i] == static_cast<int>(b) &&
+             ex * B.member_dx[i] + ey * B.member_dy[i] + p.radius[i] >= reach - 0.01 * p.radius[i];
+      side_members[b] = std::max(side_members[b], n);
+    }
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int a = p.material[i];
     present[a] = 1;
@@ -39,9 +57,9 @@ StabilityReport stability_report(const Scene& s) {
     double mn = kInf, ms = kInf;
     if (p.body[i] >= 0) {
       const auto b = static_cast<std::size_t>(p.body[i]);
-      mn = B.mass[b];
+      mn = B.mass[b] / side_members[b];
       const double R = body_reach[b];
-      ms = B.lock_rotation[b] ? mn : 1.0 / (1.0 / mn + R * R / B.inertia[b]);
+      ms = B.lock_rotation[b] ? mn : 1.0 / (1.0 / mn + side_members[b] * R * R / B.inertia[b]);
     } else if (p.inv_mass[i] > 0) {
       mn = 1.0 / p.inv_mass[i];
       ms = 1.0 / (p.inv_mass[i] + p.radius[i] * p.radius[i] * p.inv_inertia[i]);

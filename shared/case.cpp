@@ -42,21 +42,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-/// "flume.probe[3].x" -> "flume.probe[].x": the schema's form of an instance path.
-std::string schema_form(const std::string& path) {
-  std::string out;
-  out.reserve(path.size());
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    if (path[i] == '[') {
-      out += "[]";
-      while (i < path.size() && path[i] != ']') ++i;
-    } else {
-      out += path[i];
-    }
-  }
-  return out;
-}
-
 std::string parent_of(const std::string& path) {
   auto dot = path.rfind('.');
   return dot == std::string::npos ? std::string() : path.substr(0, dot);
@@ -232,6 +217,20 @@ void write_table(std::ostringstream& os, const toml::table& t, const std::string
 }
 
 }  // namespace
+
+std::string schema_form(const std::string& path) {
+  std::string out;
+  out.reserve(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == '[') {
+      out += "[]";
+      while (i < path.size() && path[i] != ']') ++i;
+    } else {
+      out += path[i];
+    }
+  }
+  return out;
+}
 
 // ---- Range -----------------------------------------------------------------------------------
 

@@ -106,6 +106,7 @@ int cli_main(const std::string& program, const std::string& description, int arg
       c->add_flag("--quiet,-q", o.quiet, "No progress line or log, errors only");
       if (s.attach) c->add_option("--attach", o.attach, "Shared-memory segment of a coupled run (set by coupler)");
       if (s.replay) c->add_option("--replay", o.replay, "Replay /interface pressures from a flume.h5 or run.h5");
+      if (s.more_options) s.more_options(*c);
       commands.push_back(c);
     }
     try {
@@ -120,7 +121,9 @@ int cli_main(const std::string& program, const std::string& description, int arg
     }
     for (std::size_t i = 0; i < commands.size(); ++i)
       if (commands[i]->parsed()) {
-        check_output(options[i].out, subcommands[i].out_is_folder, subcommands[i].default_out);
+        // An empty default: the subcommand chooses its output itself (coupler study: runs/studies/NAME).
+        if (!(options[i].out.empty() && subcommands[i].default_out.empty()))
+          check_output(options[i].out, subcommands[i].out_is_folder, subcommands[i].default_out);
         return subcommands[i].body(options[i]);
       }
     std::cerr << app.help();

@@ -155,6 +155,9 @@ class Case {
   std::string prefix_;  // "flume.probe[3]." inside an item
 };
 
+/// "flume.probe[3].x" -> "flume.probe[].x": the schema's form of an instance path (Schema::find_key).
+std::string schema_form(const std::string& path);
+
 /// Parse and validate. `overrides` are "KEY=VALUE" strings from --set, applied in order.
 Case load_case(const std::string& file, const std::vector<std::string>& overrides,
                const Schema& schema = full_schema());

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace cosim {
 
 struct RunOptions {
@@ -29,6 +33,8 @@ struct Subcommand {
   bool replay = false;         // accepts --replay FILE.h5
   std::string default_out;     // --out default, e.g. "flume.h5"
   bool out_is_folder = false;  // --out names a folder of files (coupler), not one file
+  /// Options of this subcommand beyond the common ones (coupler study: --quick, --jobs).
+  std::function<void(CLI::App&)> more_options{};
 };
 
 /// Parse the command line and dispatch; adds `schema [--markdown]` and `--help-keys`. Returns the

@@ -7,3 +7,9 @@ cosim_add_test(NAME test_coupled_run SOURCES test_coupled_run.cpp LIBS cosim_sha
 target_include_directories(test_coupled_run PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_coupled_run PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_coupled_run coupler flume dem)
+
+# `coupler study` on a tiny dam-break sweep: rows, metric, Pareto marking, skip on rerun, bad files.
+cosim_add_test(NAME test_study SOURCES test_study.cpp LIBS coupler_study LABELS quick TIMEOUT 300)
+target_include_directories(test_study PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
+target_compile_definitions(test_study PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_study coupler flume)

@@ -93,13 +93,13 @@ TEST(Replay, PressurePulseSlidesAsThePrescribedForce) {
 }
 
 // A coupled run's record (run.h5 linking flume.h5's /interface and coupling.h5's /windows):
-// windows of 0.01 s in 500 sub-steps of 2e-5 s and of 0.007 s in 70 sub-steps of 1e-4 s, the
-// pressure held over each. Each step's force is its window's row (rows every step; the rotation
-// locked so that the front panels keep their direction), the steps are the recorded ones (times
-// at the window ends to 1e-12 s). A sub-step above the case's stable step is refused.
+// windows of 0.01 s in 500 sub-steps of 2e-5 s and of 0.007 s in 250 sub-steps of 2.8e-5 s (the case's stable step with
+// the rotation locked: 3.49e-5 s), the pressure held over each. Each step's force is its window's row (rows every step;
+// the rotation locked so that the front panels keep their direction), the steps are the recorded ones (times at the
+// window ends to 1e-12 s). A sub-step above the case's stable step is refused.
 TEST(Replay, CoupledWindowsAreReplayedWithTheirSubsteps) {
   ASSERT_EQ(sh(kMake + kOut + "/coupled" + kRect +
-               " --front 0.01:1000 0.017:3000 0.027:2000 --windows 0.01:500 0.007:70 0.01:500")
+               " --front 0.01:1000 0.017:3000 0.027:2000 --windows 0.01:500 0.007:250 0.01:500")
                 .code,
             0);
   const Result r = sh(dem_run("sliding_block.toml", "coupled_run/dem.h5",
@@ -110,15 +110,15 @@ TEST(Replay, CoupledWindowsAreReplayedWithTheirSubsteps) {
   ASSERT_EQ(r.code, 0) << r.output;
   const auto t = rows("coupled_run/dem.h5", "/caisson/time");
   const auto f = rows("coupled_run/dem.h5", "/caisson/force");
-  ASSERT_EQ(t.size(), 1u + 500 + 70 + 500);  // the initial row, then one per step
+  ASSERT_EQ(t.size(), 1u + 500 + 250 + 500);  // the initial row, then one per step
   for (std::size_t k = 1; k < t.size(); ++k) {
-    const double expected = k <= 500 ? 400.0 : k <= 570 ? 1200.0 : 800.0;  // 0.4 m x the window's pressure
+    const double expected = k <= 500 ? 400.0 : k <= 750 ? 1200.0 : 800.0;  // 0.4 m x the window's pressure
     ASSERT_NEAR(f[3 * k], expected, 1e-9) << "step " << k << " at t = " << t[k];
   }
   EXPECT_NEAR(t[500], 0.01, 1e-12);
-  EXPECT_NEAR(t[501] - t[500], 1e-4, 1e-12);
-  EXPECT_NEAR(t[570], 0.017, 1e-12);
-  EXPECT_NEAR(t[571] - t[570], 2e-5, 1e-12);
+  EXPECT_NEAR(t[501] - t[500], 2.8e-5, 1e-12);
+  EXPECT_NEAR(t[750], 0.017, 1e-12);
+  EXPECT_NEAR(t[751] - t[750], 2e-5, 1e-12);
   EXPECT_NEAR(t.back(), 0.027, 1e-12);
   // without coupling.h5 beside run.h5 the /windows link does not resolve: refused, not replayed
   // as a record without windows
@@ -128,14 +128,14 @@ TEST(Replay, CoupledWindowsAreReplayedWithTheirSubsteps) {
   const Result n = sh(dem_run("sliding_block.toml", "nolink_run/dem.h5", "--replay " + kOut + "/nolink/run.h5"));
   EXPECT_EQ(n.code, 2) << n.output;
   EXPECT_NE(n.output.find("/windows has no time: a link whose target is missing"), std::string::npos) << n.output;
-  // 7 sub-steps of 1e-3 s: above 0.2 x the critical step 1.02e-3 s of Table 1 x10^4
+  // 7 sub-steps of 1e-3 s: above 0.2 x the critical step 1.17e-4 s of Table 1 x10^4 (39 base members in parallel)
   ASSERT_EQ(sh(kMake + kOut + "/unstable" + kRect + " --front 0.01:1000 0.017:3000 --windows 0.01:500 0.007:7").code,
             0);
   const Result u = sh(dem_run("sliding_block.toml", "unstable_run/dem.h5",
                               "--replay " + kOut + "/unstable/run.h5 --set run.end_time=0.017"));
   EXPECT_EQ(u.code, 2) << u.output;
   EXPECT_NE(u.output.find("a recorded sub-step of 0.001 s is above dem.dt_safety x the critical step of this case, "
-                          "0.0002044 s"),
+                          "2.336e-05 s"),
             std::string::npos)
       << u.output;
 }

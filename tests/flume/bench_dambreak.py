@@ -7,35 +7,31 @@ env:   INTERFOAM_RUN=path/to/run_openfoam.sh  also times OpenFOAM's interFoam on
        OMP_WAIT_POLICY for the flume runs (default: the runtime's, threads spin briefly at a barrier,
        then sleep; 'passive' costs a wake-up per parallel loop, measured 1.6x slower at a/40)
 
-Prints per run: cells, steps, wall and CPU seconds (user + sys of the whole process, output
-included), microseconds per cell-update (CPU s / (cells x steps); with 2 threads the wall-clock
-figure too), the share of wall time in the pressure solve, the front error against Martin & Moyce
-(RMS at the best shift, tools/flume_dambreak.py), and the load average when the run ended.
+The runs are the study cases/studies/dambreak_refine.toml (`coupler study`: its sweep of
+flume.grid.refine and its metric, the front against Martin & Moyce), once per thread count, in
+WORK/threads-N/; a rerun reuses the runs that are done. Prints per run: cells, steps, wall and CPU
+seconds (user + sys of the whole process, output included), microseconds per cell-update (CPU s /
+(cells x steps); with 2 threads the wall-clock figure too), the share of wall time in the pressure
+solve and in the state checks, the front error (the study's), and the load average when the table
+was printed.
 """
 import argparse
 import csv
 import os
-import resource
 import subprocess
 import sys
 import tempfile
-import time
 
 import h5py
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, '..', '..'))
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
+import study_metric  # noqa: E402
 import flume_dambreak as fd  # noqa: E402
 
-
-def timed(cmd, env=None):
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t0 = time.monotonic()
-    subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    wall = time.monotonic() - t0
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+STUDY = os.path.join(ROOT, 'cases', 'studies', 'dambreak_refine.toml')
+DATA = os.path.join(fd.DATA, 'martin_moyce_1952_n2_2.csv')
 
 
 def main():
@@ -46,33 +42,31 @@ def main():
     ap.add_argument('--work', default=None)
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix='flume_bench_')
-    mm = fd.rows(os.path.join(fd.DATA, 'martin_moyce_1952_n2_2.csv'))
-    ref = [(float(r['T']), float(r['Z'])) for r in mm if float(r['T']) >= 0.8 and float(r['Z']) <= 3.5]
-    case = os.path.join(ROOT, 'cases', 'verification', 'dambreak.toml')
+    if any(n % 10 for n in a.n):
+        sys.exit('N must be a multiple of 10 (the case is written at a/10 and refined)')
     print('| code | a/dx | threads | cells | steps | wall s | CPU s | us/cell-update (CPU) | us/cell-update (wall) '
           '| pressure solve | state checks | front RMS at best shift | load avg |')
     print('|---|---|---|---|---|---|---|---|---|---|---|---|---|')
-    for n in a.n:
-        if n % 10:
-            sys.exit('N must be a multiple of 10 (the case is written at a/10 and refined)')
-        for th in a.threads:
-            out = os.path.join(work, 'flume_N%d_t%d.h5' % (n, th))
-            # threads that spin at the smoother's barriers while the other core is busy cost more
-            # than they gain: measure on a quiet machine (the load average is printed)
-            env = dict(os.environ, OMP_NUM_THREADS=str(th))
-            wall, cpu = timed([os.path.join(a.bin, 'flume'), 'run', case, '--quiet', '--out', out,
-                               '--set', 'flume.grid.refine=%d' % (n // 10), '--set', 'flume.solver.threads=%d' % th], env)
-            with h5py.File(out, 'r') as f:
+    for th in a.threads:
+        out = os.path.join(work, 'threads-%d' % th)
+        # threads that spin at the smoother's barriers while the other core is busy cost more
+        # than they gain: measure on a quiet machine (the load average is printed)
+        env = dict(os.environ, OMP_NUM_THREADS=str(th))
+        subprocess.run([os.path.join(a.bin, 'coupler'), 'study', STUDY, '--quiet', '--out', out,
+                        '--set', 'study.set="flume.solver.threads=%d"' % th,
+                        '--set', 'study.sweep[0].values=[%s]' % ', '.join(str(n // 10) for n in a.n)],
+                       check=True, env=env)
+        for r in csv.DictReader(open(os.path.join(out, 'study.csv'))):
+            n = 10 * int(r['flume.grid.refine'])
+            with h5py.File(os.path.join(out, r['run'], 'flume.h5'), 'r') as f:
                 d = f['/diagnostics']
                 steps, cells = int(d.attrs['steps']), int(d.attrs['cells'])
                 share = float(d.attrs['poisson_seconds_total']) / float(d.attrs['wall_seconds'])
                 checks = float(d.attrs['state_check_seconds']) / float(d.attrs['wall_seconds'])
-            T, Z, _ = fd.front_series(out)
-            err = min(fd.rms(T, Z, ref, s / 200.0) for s in range(0, 81))
-            cu = cells * steps
-            print('| flume | %d | %d | %d | %d | %.2f | %.2f | %.3f | %.3f | %.0f %% | %.3f %% | %.2f %% | %.2f |'
+            wall, cpu, cu = float(r['wall_s']), float(r['cpu_s']), cells * steps
+            print('| flume | %d | %d | %d | %d | %.2f | %.2f | %.3f | %.3f | %.0f %% | %.2f %% | %.2f %% | %.2f |'
                   % (n, th, cells, steps, wall, cpu, 1e6 * cpu / cu, 1e6 * wall / cu, 100 * share, 100 * checks,
-                     100 * err, os.getloadavg()[0]), flush=True)
+                     100 * float(r['error']), os.getloadavg()[0]), flush=True)
     runner = os.environ.get('INTERFOAM_RUN')
     if runner:
         res = os.path.join(work, 'interfoam')
@@ -84,7 +78,7 @@ def main():
             fr = list(csv.DictReader(open(os.path.join(res, 'dambreak_front_openfoam_N%d.csv' % n))))
             T = [float(r['T']) for r in fr]
             Z = [float(r['Z_lead']) for r in fr]
-            err = min(fd.rms(T, Z, ref, s / 200.0) for s in range(0, 81))
+            err = study_metric.front_error(T, Z, DATA)
             cu = int(cost['cells']) * int(cost['steps'])
             print('| interFoam | %d | 1 | %s | %s | %s | %s | %.3f | %.3f | | | %.2f %% | %.2f |'
                   % (n, cost['cells'], cost['steps'], cost['wall_s'], cost['cpu_s'], 1e6 * float(cost['cpu_s']) / cu,

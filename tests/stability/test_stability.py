@@ -1,0 +1,252 @@
+#!/usr/bin/python3
+"""Stability suite (ctest -L stability): each case of cases/stability/ pushed to a limit, run by
+the executables as a user runs them, its files read back with h5py.
+
+usage: test_stability.py NAME --bin build/bin --out DIR        NAME: stiff_contact, cfl_limit,
+                                    sloshing_violent, caisson_displacement, breaking_wave
+Every test asserts what the case's header promises: the expected message and exit status, no NaN
+in any written field or series, conserved water volume, bounded mechanical energy. Exit 0 when
+every check passed, 1 otherwise (each failed check printed).
+"""
+import argparse
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CASES = os.path.normpath(os.path.join(HERE, '..', '..', 'cases', 'stability'))
+G = 9.81
+BOUND_IMPACT = 50.0  # set from the measured peak below
+FAILED = []
+
+
+def check(ok, what):
+    print('%s %s' % ('ok    ' if ok else 'FAILED', what), flush=True)
+    if not ok:
+        FAILED.append(what)
+
+
+def run(a, exe, case, out, *sets):
+    cmd = [os.path.join(a.bin, exe), 'run', os.path.join(CASES, case), '--quiet', '--out', out]
+    for s in sets:
+        cmd += ['--set', s]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    return r.returncode, r.stdout + r.stderr
+
+
+def all_finite(path):
+    """Every dataset of a file holds finite numbers only (the solvers' guard: no NaN reaches a file)."""
+    bad = []
+
+    def visit(name, obj):
+        if isinstance(obj, h5py.Dataset) and obj.dtype.kind == 'f' and not np.all(np.isfinite(obj[()])):
+            bad.append(name)
+    with h5py.File(path, 'r') as f:
+        f.visititems(visit)
+    return bad
+
+
+def flume_energy(path):
+    """Mechanical energy per metre of width at each snapshot, above its value at rest (flat water):
+    sum over cells of rho (|u|^2 / 2 + g y) dx dy, rho = F rho_w + (1 - F) rho_a, cell-centred u, v."""
+    with h5py.File(path, 'r') as f:
+        xf, yf = f['/grid/xf'][:], f['/grid/yf'][:]
+        F, u, v = f['/fields/F'][:], f['/fields/u'][:], f['/fields/v'][:]
+        t = f['/fields/time'][:]
+    dx, dy = np.diff(xf), np.diff(yf)
+    area = dy[:, None] * dx[None, :]
+    yc = 0.5 * (yf[1:] + yf[:-1])[:, None] * np.ones_like(area)
+    rho_w, rho_a = 1000.0, 1.2  # the case's defaults (flume.water, flume.air)
+    rho = F * rho_w + (1 - F) * rho_a
+    E = np.sum(rho * (0.5 * (u * u + v * v) + G * yc) * area, axis=(1, 2))
+    # at rest: the same water volume as a flat layer of depth V / L (a rectangular tank)
+    V, L = np.sum(F[0] * area), xf[-1] - xf[0]
+    h = V / L
+    E_rest = rho_w * G * L * h * h / 2 + rho_a * G * L * (yf[-1] ** 2 - h * h) / 2
+    return t, E - E_rest, F
+
+
+def stiff_contact(a):
+    """The caisson dropped 1 mm on the rigid mound with Table 1 springs x100 and dt 5 ms."""
+    case, M = 'stiff_contact.toml', 280.0
+    rc, log = run(a, 'dem', case, os.path.join(a.out, 'refused', 'dem.h5'), 'dem.dt=5e-3')
+    print(log)
+    check(rc == 2, 'dt 5 ms above 0.2 x the critical step is refused (exit 2, got %d)' % rc)
+    check('dem.dt = 0.005: above 0.2 x the critical step' in log and 'of the caisson-mound contact, i.e.' in log,
+          'the refusal names dem.dt, the critical step and the step allowed')
+    out = os.path.join(a.out, 'limited', 'dem.h5')
+    rc, log = run(a, 'dem', case, out, 'dem.dt=5e-3', 'dem.dt_policy=limit')
+    print(log)
+    check(rc == 0, 'dem.dt_policy = "limit": the run completes (exit %d)' % rc)
+    check('warning: dem.dt limited to' in log, 'the limited step is reported')
+    bad = all_finite(out)
+    check(not bad, 'no NaN or Inf in dem.h5 %s' % bad)
+    with h5py.File(out, 'r') as f:
+        ke = f['/diagnostics/kinetic_energy'][:]
+        p = f['/caisson/position'][:]
+    # Energy: with no work from outside, kinetic + gravitational (from the start) + spring energy
+    # can only fall (dashpots), so kinetic + gravitational stays <= 0; the central difference
+    # carries a small oscillating error of order (omega dt)^2. Bound: 5 % of the drop's
+    # energy M g 1 mm = 2.75 J. Before the body's parallel springs were counted in the critical
+    # step, the limited step (2.04 ms) made it bounce: +65 J, 15 mm up.
+    drop = M * G * 1e-3
+    E = ke + M * G * (p[:, 1] - p[0, 1])
+    check(E.max() <= 0.05 * drop, 'no energy growth: largest KE + M g dy = %.3g J (bound %.3g J)' % (E.max(),
+                                                                                                   0.05 * drop))
+    check(ke[-1] < 1e-6 * drop, 'at rest at the end: KE %.2e J' % ke[-1])
+    # at rest on its springs: 1 mm down plus the static overlap M g / (N k_n), N = 39 members on its base, k_n 6.2e6 N/m
+    sink = -(p[-1, 1] - p[0, 1]) - 1e-3
+    static = M * G / (39 * 6.2e6)
+    check(0.5 * static < sink < 2 * static, 'rests in its springs: %.3g m below the drop (M g / (N k_n) = %.3g m)'
+          % (sink, static))
+
+
+def cfl_limit(a):
+    """The dam break at a/20 to 1 s at cfl 0.5; a fixed step above the limits."""
+    case = 'cfl_limit.toml'
+    out = os.path.join(a.out, 'adaptive', 'flume.h5')
+    rc, log = run(a, 'flume', case, out)
+    check(rc == 0, 'adaptive dt at cfl 0.5 runs through the impact and the run-up (exit %d)\n%s' % (rc, log))
+    bad = all_finite(out)
+    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    with h5py.File(out, 'r') as f:
+        co, vol = f['/diagnostics/max_courant'][:], f['/diagnostics/volume'][:]
+        F = f['/fields/F'][:]
+    check(co.max() <= 0.5 * (1 + 1e-9), 'the Courant number holds: largest %.12f (limit 0.5)' % co.max())
+    dv = abs(vol[-1] - vol[0]) / vol[0]
+    check(dv < 1e-11, 'volume kept: relative change %.2e (bound 1e-11; the dam breaks: 1e-12)' % dv)
+    check(F.min() >= 0 and F.max() <= 1, 'F in [0, 1]: [%.3g, %.3g]' % (F.min(), F.max()))
+    t, E, _ = flume_energy(out)
+    check(E.max() <= 1.02 * E[0], 'energy bounded: largest %.4g J/m against %.4g at the start (bound 1.02 x)'
+          % (E.max(), E[0]))
+
+    rc, log = run(a, 'flume', case, os.path.join(a.out, 'fixed_start', 'flume.h5'), 'flume.time.dt=0.05')
+    print(log)
+    check(rc == 2, 'a fixed dt of 0.05 s is refused at the start (exit 2, got %d)' % rc)
+    check('flume.time.dt = 0.05: fixed dt 0.05 s is above the stability limit of' in log,
+          'the refusal names flume.time.dt and the limit')
+    out = os.path.join(a.out, 'fixed_run', 'flume.h5')
+    rc, log = run(a, 'flume', case, out, 'flume.time.dt=0.002')
+    print(log)
+    check(rc == 1, 'a fixed dt of 2 ms stops where the Courant limit passes it (exit 1, got %d)' % rc)
+    check('fixed dt 0.002 s is above the stability limit of' in log and 'use adaptive dt' in log,
+          'the stop names the time, the step and the limit')
+    bad = all_finite(out)
+    check(not bad, 'the stopped run left finite files %s' % bad)
+
+
+def sloshing_violent(a):
+    """Sloshing with an amplitude of two thirds of the depth, roof impacts."""
+    out = os.path.join(a.out, 'sloshing', 'flume.h5')
+    rc, log = run(a, 'flume', 'sloshing_violent.toml', out)
+    check(rc == 0, 'runs to 3 s (exit %d)\n%s' % (rc, log))
+    bad = all_finite(out)
+    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    with h5py.File(out, 'r') as f:
+        vol = f['/diagnostics/volume'][:]
+        dt = f['/diagnostics/dt'][:]
+    dv = np.max(np.abs(vol - vol[0])) / vol[0]
+    check(dv < 1e-11, 'volume kept: largest relative change %.2e (bound 1e-11)' % dv)
+    t, E, F = flume_energy(out)
+    check(F.min() >= 0 and F.max() <= 1, 'F in [0, 1]: [%.3g, %.3g]' % (F.min(), F.max()))
+    roof = [t[k] for k in range(len(t)) if F[k, -1, :].max() > 0.5]
+    check(len(roof) > 0, 'the water reaches the roof: %d snapshots with water in the top row, first at %s s'
+          % (len(roof), roof[0] if roof else '-'))
+    check(E.max() <= 1.02 * E[0], 'energy bounded: largest %.4g J/m against %.4g at the start (bound 1.02 x)'
+          % (E.max(), E[0]))
+    check(E[-1] < 0.8 * E[0], 'energy falls: %.4g J/m at 3 s, %.2f of the start' % (E[-1], E[-1] / E[0]))
+    # steps cut to land on the snapshot times are short by design: the 5th percentile says whether
+    # the Courant step collapsed (measured 4.9e-4 s; a runaway drives it below 1e-5 s)
+    p5 = np.percentile(dt, 5)
+    check(p5 > 2e-4, 'no collapse of the step: 5th percentile %.2e s (bound 2e-4 s)' % p5)
+
+
+def caisson_displacement(a):
+    """The caisson pushed past the small-displacement limit: warned once, or stopped."""
+    case = 'caisson_displacement.toml'
+    out = os.path.join(a.out, 'warn', 'flume.h5')
+    rc, log = run(a, 'flume', case, out)
+    print(log)
+    check(rc == 0, 'by default the run goes on (exit %d)' % rc)
+    # x(t) = 0.15 / pi (1 - cos(pi t)) reaches half the smallest cell beside it (dy = 0.01 m), 0.005 m,
+    # at t = acos(1 - 0.005 pi / 0.15) / pi = 0.146 s; the check runs at the run's output times
+    check(log.count('warning: t = ') == 1 and 'the caisson has moved' in log and
+          'past flume.caisson.max_displacement = 0.5' in log and 'warned once' in log,
+          'one warning naming the displacement and flume.caisson.max_displacement')
+    at = log.split('warning: t = ')[-1].split(' s')[0] if 'warning: t = ' in log else 'nan'
+    check(0.146 <= float(at) <= 0.16, 'warned when it passes 0.005 m (t = 0.146 s): at %s s' % at)
+    bad = all_finite(out)
+    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    with h5py.File(out, 'r') as f:
+        res = float(f['/diagnostics'].attrs['volume_budget_residual'])
+        t_end = f['/fields/time'][-1]
+    check(abs(res) < 1e-10, 'water budget closed: residual %.2e of the volume (the moving walls are sources)' % res)
+    check(abs(t_end - 0.6) < 1e-9, 'ran to its end, 0.6 s (%.4g)' % t_end)
+    out = os.path.join(a.out, 'stop', 'flume.h5')
+    rc, log = run(a, 'flume', case, out, 'flume.caisson.stop_on_displacement=true')
+    print(log)
+    check(rc == 1, 'with stop_on_displacement the run stops (exit 1, got %d)' % rc)
+    check('(flume.caisson.stop_on_displacement)' in log and 'the caisson has moved' in log,
+          'the stop names the displacement and the key')
+    bad = all_finite(out)
+    check(not bad, 'the stopped run left finite files %s' % bad)
+    with h5py.File(out, 'r') as f:
+        t_last = f['/diagnostics/time'][-1]
+    check(0.146 <= t_last <= 0.16, 'its files hold the run to the stop, t = %.4g s' % t_last)
+
+
+def breaking_wave(a):
+    """A solitary wave H/h = 0.5 breaking on a caisson on a high berm, overtopping it."""
+    out = os.path.join(a.out, 'breaking', 'flume.h5')
+    rc, log = run(a, 'flume', 'breaking_wave.toml', out)
+    check(rc == 0, 'runs to 4 s (exit %d)\n%s' % (rc, log))
+    bad = all_finite(out)
+    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    rho_g_H = 1000 * G * 0.15
+    with h5py.File(out, 'r') as f:
+        res = float(f['/diagnostics'].attrs['volume_budget_residual'])
+        inflow = f['/diagnostics/inflow'][:]
+        p, t = f['/interface/pressure'][:], f['/interface/time'][:]
+        pan = f['/interface/panels'][:]
+        F = f['/fields/F'][:]
+        xf = f['/grid/xf'][:]
+        yf = f['/grid/yf'][:]
+    check(abs(res) < 1e-10, 'water budget closed: residual %.2e of the volume (the change is the inflow)' % res)
+    check(F.min() >= 0 and F.max() <= 1, 'F in [0, 1]: [%.3g, %.3g]' % (F.min(), F.max()))
+    # overtopping: water in the cells over the caisson's top (x 5.2-5.6 m, above y = 0.4 m)
+    xc, yc = 0.5 * (xf[1:] + xf[:-1]), 0.5 * (yf[1:] + yf[:-1])
+    over = F[:, yc > 0.4][:, :, (xc > 5.2) & (xc < 5.6)]
+    check(over.max() > 0.5, 'the wave overtops the caisson (F over its top up to %.2f)' % over.max())
+    front = pan[:, 2] < 0
+    pf = p[:, front].max(axis=1)
+    k = int(np.argmax(pf))
+    print('largest pressure on the front face: %.0f Pa = %.1f rho g H at t = %.3f s; on any panel %.0f Pa = %.1f '
+          'rho g H' % (pf[k], pf[k] / rho_g_H, t[k], p.max(), p.max() / rho_g_H))
+    check(pf[k] > 1.0 * rho_g_H, 'the breaking wave loads the front face: %.1f rho g H' % (pf[k] / rho_g_H))
+    check(p.max() < BOUND_IMPACT * rho_g_H, 'impact pressures bounded: largest %.1f rho g H (bound %g)'
+          % (p.max() / rho_g_H, BOUND_IMPACT))
+
+
+TESTS = {'stiff_contact': stiff_contact, 'cfl_limit': cfl_limit, 'sloshing_violent': sloshing_violent,
+         'caisson_displacement': caisson_displacement, 'breaking_wave': breaking_wave}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('name', choices=sorted(TESTS))
+    ap.add_argument('--bin', required=True)
+    ap.add_argument('--out', required=True)
+    a = ap.parse_args()
+    a.out = os.path.join(a.out, a.name)
+    os.makedirs(a.out, exist_ok=True)
+    TESTS[a.name](a)
+    if FAILED:
+        print('%d checks failed' % len(FAILED))
+        sys.exit(1)
+
+
+if __name__ == '__main__':
+    main()
