@@ -19,7 +19,6 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = os.path.normpath(os.path.join(HERE, '..', '..', 'cases', 'stability'))
 G = 9.81
-BOUND_IMPACT = 50.0  # set from the measured peak below
 FAILED = []
 
 
@@ -49,6 +48,20 @@ def all_finite(path):
     return bad
 
 
+def refused(a, exe, case, name, sets, code, fragments, what):
+    """Run a case that must stop: the exit code, every fragment of the message, finite files left."""
+    out = os.path.join(a.out, name, exe + '.h5')
+    rc, log = run(a, exe, case, out, *sets)
+    print(log)
+    check(rc == code, '%s (exit %d, got %d)' % (what, code, rc))
+    missing = [f for f in fragments if f not in log]
+    check(not missing, 'the message says what and where: missing %s' % missing)
+    if os.path.exists(out):
+        bad = all_finite(out)
+        check(not bad, 'the stopped run left finite files %s' % bad)
+    return out
+
+
 def flume_energy(path):
     """Mechanical energy per metre of width at each snapshot, above its value at rest (flat water):
     sum over cells of rho (|u|^2 / 2 + g y) dx dy, rho = F rho_w + (1 - F) rho_a, cell-centred u, v."""
@@ -72,11 +85,9 @@ def flume_energy(path):
 def stiff_contact(a):
     """The caisson dropped 1 mm on the rigid mound with Table 1 springs x100 and dt 5 ms."""
     case, M = 'stiff_contact.toml', 280.0
-    rc, log = run(a, 'dem', case, os.path.join(a.out, 'refused', 'dem.h5'), 'dem.dt=5e-3')
-    print(log)
-    check(rc == 2, 'dt 5 ms above 0.2 x the critical step is refused (exit 2, got %d)' % rc)
-    check('dem.dt = 0.005: above 0.2 x the critical step' in log and 'of the caisson-mound contact, i.e.' in log,
-          'the refusal names dem.dt, the critical step and the step allowed')
+    refused(a, 'dem', case, 'refused', ['dem.dt=5e-3'], 2,
+            ['dem.dt = 0.005: above 0.2 x the critical step', 'of the caisson-mound contact, i.e.'],
+            'dt 5 ms above 0.2 x the critical step is refused')
     out = os.path.join(a.out, 'limited', 'dem.h5')
     rc, log = run(a, 'dem', case, out, 'dem.dt=5e-3', 'dem.dt_policy=limit')
     print(log)
@@ -123,19 +134,12 @@ def cfl_limit(a):
     check(E.max() <= 1.02 * E[0], 'energy bounded: largest %.4g J/m against %.4g at the start (bound 1.02 x)'
           % (E.max(), E[0]))
 
-    rc, log = run(a, 'flume', case, os.path.join(a.out, 'fixed_start', 'flume.h5'), 'flume.time.dt=0.05')
-    print(log)
-    check(rc == 2, 'a fixed dt of 0.05 s is refused at the start (exit 2, got %d)' % rc)
-    check('flume.time.dt = 0.05: fixed dt 0.05 s is above the stability limit of' in log,
-          'the refusal names flume.time.dt and the limit')
-    out = os.path.join(a.out, 'fixed_run', 'flume.h5')
-    rc, log = run(a, 'flume', case, out, 'flume.time.dt=0.002')
-    print(log)
-    check(rc == 1, 'a fixed dt of 2 ms stops where the Courant limit passes it (exit 1, got %d)' % rc)
-    check('fixed dt 0.002 s is above the stability limit of' in log and 'use adaptive dt' in log,
-          'the stop names the time, the step and the limit')
-    bad = all_finite(out)
-    check(not bad, 'the stopped run left finite files %s' % bad)
+    refused(a, 'flume', case, 'fixed_start', ['flume.time.dt=0.05'], 2,
+            ['flume.time.dt = 0.05: fixed dt 0.05 s is above the stability limit of'],
+            'a fixed dt of 0.05 s is refused at the start')
+    refused(a, 'flume', case, 'fixed_run', ['flume.time.dt=0.002'], 1,
+            ['fixed dt 0.002 s is above the stability limit of', 'use adaptive dt'],
+            'a fixed dt of 2 ms stops where the Courant limit passes it')
 
 
 def sloshing_violent(a):
@@ -185,14 +189,9 @@ def caisson_displacement(a):
         t_end = f['/fields/time'][-1]
     check(abs(res) < 1e-10, 'water budget closed: residual %.2e of the volume (the moving walls are sources)' % res)
     check(abs(t_end - 0.6) < 1e-9, 'ran to its end, 0.6 s (%.4g)' % t_end)
-    out = os.path.join(a.out, 'stop', 'flume.h5')
-    rc, log = run(a, 'flume', case, out, 'flume.caisson.stop_on_displacement=true')
-    print(log)
-    check(rc == 1, 'with stop_on_displacement the run stops (exit 1, got %d)' % rc)
-    check('(flume.caisson.stop_on_displacement)' in log and 'the caisson has moved' in log,
-          'the stop names the displacement and the key')
-    bad = all_finite(out)
-    check(not bad, 'the stopped run left finite files %s' % bad)
+    out = refused(a, 'flume', case, 'stop', ['flume.caisson.stop_on_displacement=true'], 1,
+                  ['(flume.caisson.stop_on_displacement)', 'the caisson has moved'],
+                  'with stop_on_displacement the run stops')
     with h5py.File(out, 'r') as f:
         t_last = f['/diagnostics/time'][-1]
     check(0.146 <= t_last <= 0.16, 'its files hold the run to the stop, t = %.4g s' % t_last)
@@ -202,7 +201,7 @@ def breaking_wave(a):
     """A solitary wave H/h = 0.5 breaking on a caisson on a high berm, overtopping it."""
     out = os.path.join(a.out, 'breaking', 'flume.h5')
     rc, log = run(a, 'flume', 'breaking_wave.toml', out)
-    check(rc == 0, 'runs to 4 s (exit %d)\n%s' % (rc, log))
+    check(rc == 0, 'runs to 4.5 s (exit %d)\n%s' % (rc, log))
     bad = all_finite(out)
     check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
     rho_g_H = 1000 * G * 0.15
@@ -225,9 +224,15 @@ def breaking_wave(a):
     k = int(np.argmax(pf))
     print('largest pressure on the front face: %.0f Pa = %.1f rho g H at t = %.3f s; on any panel %.0f Pa = %.1f '
           'rho g H' % (pf[k], pf[k] / rho_g_H, t[k], p.max(), p.max() / rho_g_H))
-    check(pf[k] > 1.0 * rho_g_H, 'the breaking wave loads the front face: %.1f rho g H' % (pf[k] / rho_g_H))
-    check(p.max() < BOUND_IMPACT * rho_g_H, 'impact pressures bounded: largest %.1f rho g H (bound %g)'
-          % (p.max() / rho_g_H, BOUND_IMPACT))
+    # Bounds: Takahashi's impulsive coefficient caps the design pressure at the still-water level at
+    # p1 = (alpha1 + alphaI) rho g H <= about 3 rho g H (REFERENCES 3.2, alphaI <= 2): measured
+    # 2.1 rho g H on the front face, bound 10 (a short spike may pass the design envelope); on the
+    # back face the landing jet, hydrostatic 0.3 m plus rho v^2 / 2 with v = sqrt(2 g 0.3 m), is
+    # about 6 kPa = 4 rho g H: measured 7.0 (10.4 kPa at the still-water level, 4.14 s), bound 10.
+    check(1.0 * rho_g_H < pf[k] < 10 * rho_g_H, 'the breaking wave loads the front face: %.1f rho g H (bound 1-10)'
+          % (pf[k] / rho_g_H))
+    check(p.max() < 10 * rho_g_H, 'pressures bounded on every panel: largest %.1f rho g H (bound 10)'
+          % (p.max() / rho_g_H))
 
 
 TESTS = {'stiff_contact': stiff_contact, 'cfl_limit': cfl_limit, 'sloshing_violent': sloshing_violent,
