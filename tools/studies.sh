@@ -21,7 +21,7 @@ while (($#)); do
   shift
 done
 if ((${#files[@]} == 0)); then
-  files=(dambreak_refine dambreak_cfl regular_waves_refine dem_dt contact_stiffness)
+  files=(dambreak_refine dambreak_cfl regular_waves_refine dem_dt contact_stiffness coupling_window)
   files=("${files[@]/#/cases/studies/}")
   files=("${files[@]/%/.toml}")
 fi
