@@ -439,6 +439,7 @@ void write_tables(const Study& s, const std::vector<Outcome>& out, const fs::pat
     for (const auto& v : s.jobs[i].values) md << " " << v << " |";
     std::string status = o.status;
     if (!o.message.empty()) status += ": " + o.message;
+    for (std::size_t at = 0; (at = status.find('|', at)) != std::string::npos; at += 2) status.replace(at, 1, "\\|");
     md << " " << status << " | " << (o.status == "pending" ? "" : fmt::format("{:.2f}", o.wall_seconds)) << " | "
        << (o.status == "ok" ? num(o.quantity) : "") << " | "
        << (o.has_error ? fmt::format("{:.3g}", o.error)
