@@ -5,9 +5,10 @@
 //   zeta = c / (2 sqrt(m_eff k)),  m_eff = m_i m_j / (m_i + m_j)  (m_i against a wall or fixed disc).
 // Evaluated for every material pair that can touch, with the lightest bodies of each material,
 // for the normal mode (k_n, c_n, translational mass) and the tangential mode (k_s, c_s, and the
-// effective mass of the contact point 1 / (1/m + R^2/I), m/3 for a free disc). A rigid body counts
-// as its mass over the most members on one side of its outline (they touch a flat wall together,
-// their springs in parallel: 280 kg / 39 for the paper's caisson of 0.02 m discs). In an assembly
+// effective mass of the contact point 1 / (1/m + R^2/I), m/3 for a free disc). Against an immobile
+// partner (a wall, a fixed disc) a rigid body counts as its mass over the most members on one side
+// of its outline (they touch a flat wall together, their springs in parallel: 280 kg / 39 for the
+// paper's caisson of 0.02 m discs). In an assembly
 // the highest frequency exceeds that of one contact (O'Sullivan & Bray 2004), hence the safety
 // fraction on top (dem.dt_safety).
 // Also reported per pair: contact duration t_c = pi / (omega sqrt(1 - zeta^2)) and restitution

@@ -187,6 +187,26 @@ TEST(Study, RefusedRunIsARowWithItsMessage) {
   EXPECT_NE(ss.str().find("flume.time.dt"), std::string::npos) << ss.str();
 }
 
+// Every shipped study (cases/studies/) loads, full and quick: its keys, its swept values against
+// their case keys, and every run's case with its overrides.
+TEST(Study, EveryShippedStudyLoads) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(kSrc + "/cases/studies")) {
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    if (e.path().extension() != ".toml" || text.str().find("\n[study]") == std::string::npos) continue;
+    SCOPED_TRACE(e.path().string());
+    const auto full = coupler::study::load_study(e.path().string(), {}, false);
+    const auto quick = coupler::study::load_study(e.path().string(), {}, true);
+    EXPECT_GE(full.jobs.size(), quick.jobs.size());
+    EXPECT_GE(quick.jobs.size(), 2u);
+    EXPECT_FALSE(full.doc.empty()) << "a shipped study says which default it supports";
+    ++n;
+  }
+  EXPECT_GE(n, 6);
+}
+
 // Bad study files: exit 2, the file and line, the key, the value and what is allowed.
 TEST(Study, BadStudyFilesAreRefusedWithFileLineAndRange) {
   struct Bad {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "cosim/case.hpp"
 #include "cosim/errors.hpp"
@@ -268,6 +269,13 @@ TEST(CaseFile, EveryCommittedCaseLoadsAndRoundTrips) {
   int n = 0;
   for (const auto& e : fs::recursive_directory_iterator(std::string(COSIM_SOURCE_DIR) + "/cases")) {
     if (e.path().extension() != ".toml") continue;
+    {
+      // a study file (cases/studies/, `coupler study`) is no case: test_study loads every one
+      std::ifstream in(e.path());
+      std::stringstream text;
+      text << in.rdbuf();
+      if (text.str().find("\n[study]") != std::string::npos) continue;
+    }
     SCOPED_TRACE(e.path().string());
     ++n;
     Case c = cosim::load_case(e.path().string(), {});
