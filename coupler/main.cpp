@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
       false,
       "",
       true};
+  study.positional = "STUDY";
+  study.positional_help = "Study file (TOML, cases/studies/)";
+  study.set_help = "Override a key of the study file: --set 'study.sweep[0].values=[1, 2]' (repeatable)";
   study.more_options = [&](CLI::App& c) {
     c.add_flag("--quick", quick, "The quick variant: each sweep's quick values and study.quick_set");
     c.add_option("--jobs,-j", jobs, "Runs at a time")->check(CLI::Range(1, 64))->capture_default_str();

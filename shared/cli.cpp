@@ -97,12 +97,10 @@ int cli_main(const std::string& program, const std::string& description, int arg
       const auto& s = subcommands[i];
       auto& o = options[i];
       auto* c = app.add_subcommand(s.name, s.help);
-      c->add_option("CASE", o.case_file, "Case file (TOML)")->required();
+      c->add_option(s.positional, o.case_file, s.positional_help)->required();
       o.out = s.default_out;
       c->add_option("--out,-o", o.out, "Output file or folder")->capture_default_str();
-      c->add_option("--set", o.overrides, "Override a case key: --set flume.grid.refine=2 (repeatable)")
-          ->type_name("KEY=VALUE")
-          ->allow_extra_args(false);
+      c->add_option("--set", o.overrides, s.set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
       c->add_flag("--quiet,-q", o.quiet, "No progress line or log, errors only");
       if (s.attach) c->add_option("--attach", o.attach, "Shared-memory segment of a coupled run (set by coupler)");
       if (s.replay) c->add_option("--replay", o.replay, "Replay /interface pressures from a flume.h5 or run.h5");

@@ -35,6 +35,8 @@ struct Subcommand {
   bool out_is_folder = false;  // --out names a folder of files (coupler), not one file
   /// Options of this subcommand beyond the common ones (coupler study: --quick, --jobs).
   std::function<void(CLI::App&)> more_options{};
+  std::string positional = "CASE", positional_help = "Case file (TOML)";
+  std::string set_help = "Override a case key: --set flume.grid.refine=2 (repeatable)";
 };
 
 /// Parse the command line and dispatch; adds `schema [--markdown]` and `--help-keys`. Returns the
