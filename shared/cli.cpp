@@ -97,15 +97,14 @@ int cli_main(const std::string& program, const std::string& description, int arg
       const auto& s = subcommands[i];
       auto& o = options[i];
       auto* c = app.add_subcommand(s.name, s.help);
-      c->add_option("CASE", o.case_file, "Case file (TOML)")->required();
+      c->add_option(s.positional, o.case_file, s.positional_help)->required();
       o.out = s.default_out;
       c->add_option("--out,-o", o.out, "Output file or folder")->capture_default_str();
-      c->add_option("--set", o.overrides, "Override a case key: --set flume.grid.refine=2 (repeatable)")
-          ->type_name("KEY=VALUE")
-          ->allow_extra_args(false);
+      c->add_option("--set", o.overrides, s.set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
       c->add_flag("--quiet,-q", o.quiet, "No progress line or log, errors only");
       if (s.attach) c->add_option("--attach", o.attach, "Shared-memory segment of a coupled run (set by coupler)");
       if (s.replay) c->add_option("--replay", o.replay, "Replay /interface pressures from a flume.h5 or run.h5");
+      if (s.more_options) s.more_options(*c);
       commands.push_back(c);
     }
     try {
@@ -120,7 +119,9 @@ int cli_main(const std::string& program, const std::string& description, int arg
     }
     for (std::size_t i = 0; i < commands.size(); ++i)
       if (commands[i]->parsed()) {
-        check_output(options[i].out, subcommands[i].out_is_folder, subcommands[i].default_out);
+        // An empty default: the subcommand chooses its output itself (coupler study: runs/studies/NAME).
+        if (!(options[i].out.empty() && subcommands[i].default_out.empty()))
+          check_output(options[i].out, subcommands[i].out_is_folder, subcommands[i].default_out);
         return subcommands[i].body(options[i]);
       }
     std::cerr << app.help();

@@ -18,3 +18,9 @@ cosim_add_test(NAME test_bench_layouts SOURCES test_bench_layouts.cpp LIBS cosim
 target_include_directories(test_bench_layouts PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_bench_layouts PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_bench_layouts coupler)
+
+# `coupler study` on a tiny dam-break sweep: rows, metric, Pareto marking, skip on rerun, bad files.
+cosim_add_test(NAME test_study SOURCES test_study.cpp LIBS coupler_study LABELS quick TIMEOUT 300)
+target_include_directories(test_study PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
+target_compile_definitions(test_study PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_study coupler flume)
