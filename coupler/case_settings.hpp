@@ -6,14 +6,13 @@
 
 namespace coupler {
 
-/// coupling.max_window, mode and scheme; refuses the scheme that is not built (implicit).
+/// coupling.max_window, mode and scheme (0 parallel, 1 serial, 2 implicit).
 inline Endpoint::Settings settings_from_case(const cosim::Case& c) {
   const std::string& scheme = c.text("coupling.scheme");
-  if (scheme == "implicit")
-    c.fail("coupling.scheme",
-           "\"implicit\" (iterating each window) is not built yet: neither solver can restore its window-start "
-           "state; use \"parallel\" or \"serial\"");
-  return {c.real("coupling.max_window"), c.text("coupling.mode") == "one-way" ? 1u : 0u, scheme == "serial" ? 1u : 0u};
+  return {c.real("coupling.max_window"), c.text("coupling.mode") == "one-way" ? 1u : 0u,
+          scheme == "serial"     ? 1u
+          : scheme == "implicit" ? 2u
+                                 : 0u};
 }
 
 }  // namespace coupler

@@ -89,9 +89,9 @@ std::string Endpoint::handshake(std::span<const double> own, const Settings& min
   if (step_ == Step::Attached) throw cosim::RunError("coupling: handshake called before the panels were exchanged");
   const Header& h = seg_.header();
   const char* me = side_name(side_);
-  static const char* modes[] = {"two-way", "one-way"};
-  static const char* schemes[] = {"parallel", "serial"};
-  auto name = [](const char* const* names, std::uint32_t k) { return k < 2 ? names[k] : "?"; };
+  static const char* modes[] = {"two-way", "one-way", nullptr};
+  static const char* schemes[] = {"parallel", "serial", "implicit"};
+  auto name = [](const char* const* names, std::uint32_t k) { return k < 3 && names[k] ? names[k] : "?"; };
   std::string out;
   auto add = [&](const std::string& m) { out += (out.empty() ? "" : "; ") + m; };
   if (h.version != kProtocolVersion)
@@ -125,7 +125,7 @@ std::optional<Endpoint::Window> Endpoint::next_window() {
   }
   step_ = Step::InWindow;
   heartbeat();
-  return Window{h.window_start, h.window_end, h.window_seq.load()};
+  return Window{h.window_start, h.window_end, h.window_seq.load(), h.iteration.load()};
 }
 
 std::span<const double> Endpoint::pressure_in() {

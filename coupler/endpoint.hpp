@@ -37,6 +37,7 @@ class Endpoint {
   struct Window {
     double t0, t1;
     std::uint64_t seq;
+    std::uint32_t iteration;  // implicit: 0 the window's first pass; above 0 a repeat (restore first)
   };
   /// Wait for the next window; nothing when the run finished or failed (see state()).
   std::optional<Window> next_window();
@@ -46,7 +47,9 @@ class Endpoint {
   std::span<const double> velocity_in();  // flume: panel velocities (u, v per panel) from the DEM
   std::span<double> velocity_out();       // DEM: write this window's panel velocities here
   std::span<double> caisson_out();        // DEM: caisson x, y, theta at the window's end
-  std::span<const double> caisson_in();   // flume: the caisson state beside velocity_in
+  /// The caisson state beside velocity_in: the flume's caisson motion for the window (implicit:
+  /// the coordinator's guess of the pass, which the DEM also reads for its added-mass force).
+  std::span<const double> caisson_in();
 
   /// Close the window: the side's proposal for the next window (flume), its wall time, sub-steps,
   /// and the fluid's work rate on the caisson at the window's end as this side computes it (W/m:

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -41,7 +42,7 @@ class WindowLog {
     rows_ = &file_.series("/windows", {{"dt", {}, ColumnType::Real, "s"},
                                        {"substeps", {}, ColumnType::Int, ""},
                                        {"iterations", {}, ColumnType::Int, ""},
-                                       {"residual", {}, ColumnType::Real, "m/s"},
+                                       {"residual", {}, ColumnType::Real, "m/s"},  // implicit; 0 else
                                        {"flume_seconds", {}, ColumnType::Real, "s"},
                                        {"dem_seconds", {}, ColumnType::Real, "s"},
                                        {"exchange_seconds", {}, ColumnType::Real, "s"},
@@ -180,8 +181,21 @@ int run_case(const cosim::RunOptions& o) {
     ch.status = r == ch.pid ? status : 0x100;
     return false;
   };
-  Coordinator coord(seg, settings.scheme == 1 ? Scheme::Serial : Scheme::Parallel, settings.max_window, heartbeat,
-                    alive);
+  const Scheme scheme = settings.scheme == 2   ? Scheme::Implicit
+                        : settings.scheme == 1 ? Scheme::Serial
+                                               : Scheme::Parallel;
+  Coordinator coord(seg, scheme, settings.max_window, heartbeat, alive);
+  Iteration iteration;
+  iteration.tolerance = c.real("coupling.tolerance");
+  iteration.max_iterations = int(c.integer("coupling.max_iterations"));
+  iteration.relaxation = c.real("coupling.relaxation");
+  iteration.growth_windows = int(c.integer("coupling.growth_windows"));
+  iteration.gravity = c.has("flume.gravity") ? c.real("flume.gravity") : 9.81;
+  coord.set_iteration(iteration);
+  const std::vector<double>& added = c.reals("coupling.added_mass");
+  // implicit: passes over all windows, the most in one, windows accepted unconverged
+  long passes = 0, most_passes = 0, unconverged = 0;
+  std::optional<std::string> unstable;
   std::optional<WindowLog> record(std::in_place, (run_dir / "coupling.h5").string(), c);
   WindowLog& windows = *record;
   std::optional<PartnerFailed> failure;
@@ -196,13 +210,34 @@ int run_case(const cosim::RunOptions& o) {
     while (t < t_end - eps) {
       const WindowReport r = coord.run_window(t, t_end);
       windows.add(r);
+      passes += r.iterations, most_passes = std::max<long>(most_passes, r.iterations);
+      if (!r.converged && unconverged++ == 0)
+        cosim::log_line(
+            "coupler", false,
+            fmt::format("warning: t = {:.6g} s: the window is accepted after coupling.max_iterations = {} "
+                        "passes with the residual {:.3g} m/s, above coupling.tolerance x |g| x window = "
+                        "{:.3g} m/s; warned once, counted at the end",
+                        r.t_end, iteration.max_iterations, r.residual, iteration.tolerance * iteration.gravity * r.dt));
       t = r.t_end;
       progress.update(t, fmt::format("window {:.3g} s, {} sub-steps", r.dt, r.substeps));
     }
     coord.finish();
+  } catch (const CouplingUnstable& e) {
+    coord.abort();
+    unstable = fmt::format(
+        "the coupling is unstable: {} ({} scheme, coupling.added_mass = [{:g}, {:g}, {:g}]): the added-mass "
+        "instability of the explicit exchange, the water that moves with the caisson heavier than it; use "
+        "coupling.scheme = \"implicit\", or raise coupling.added_mass (README, the coupler: stability)",
+        e.what(), c.text("coupling.scheme"), added[0], added[1], added[2]);
   } catch (const PartnerFailed& e) {
     coord.abort();
     failure = e;
+    // a runaway that a side stopped before the watch did: say what the watch saw
+    if (const std::string g = coord.growth_so_far(); !g.empty())
+      failure->message += fmt::format(
+          "; before it {}: the added-mass instability of the explicit exchange? use coupling.scheme = \"implicit\", "
+          "or raise coupling.added_mass",
+          g);
   } catch (const cosim::Interrupted& e) {
     coord.abort();
     signal = e.signal;
@@ -213,6 +248,8 @@ int run_case(const cosim::RunOptions& o) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   windows.summary("wall_seconds", wall);
+  windows.summary("passes", double(passes));
+  windows.summary("unconverged_windows", double(unconverged));
   windows.flush();
   const long n_windows = windows.windows;
   const double flume_s = windows.flume_s, dem_s = windows.dem_s, exchange_s = windows.exchange_s;
@@ -223,6 +260,8 @@ int run_case(const cosim::RunOptions& o) {
 
   if (signal == 0) signal = cosim::interrupt_signal();
   if (signal) throw cosim::Interrupted{signal};
+  if (unstable)
+    throw cosim::RunError(fmt::format("{}; files in {} keep what was written", *unstable, run_dir.string()));
   if (failure && WIFEXITED(children[static_cast<std::size_t>(failure->side)].status) &&
       WEXITSTATUS(children[static_cast<std::size_t>(failure->side)].status) == cosim::kExitBadInput)
     throw cosim::InputError(fmt::format("{} refused the case (see its message above); the other side was stopped",
@@ -235,6 +274,12 @@ int run_case(const cosim::RunOptions& o) {
       throw cosim::RunError(fmt::format("{} ended with {} after the last window; files in {}", ch.name,
                                         describe_status(ch.status), run_dir.string()));
   progress.finish(t_end);
+  if (scheme == Scheme::Implicit)
+    log(
+        fmt::format("implicit: {} passes over {} windows ({:.2f} a window, at most {}); {} window{} accepted "
+                    "unconverged after coupling.max_iterations = {}",
+                    passes, n_windows, n_windows ? double(passes) / double(n_windows) : 0.0, most_passes, unconverged,
+                    unconverged == 1 ? "" : "s", iteration.max_iterations));
   log(
       fmt::format("{} windows in {:.3f} s wall: flume {:.3f} s, dem {:.3f} s, exchange {:.3f} s ({:.1f} us a "
                   "window, {:.2f} % of the wall time); done: {}",

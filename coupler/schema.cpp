@@ -8,7 +8,8 @@ void declare_coupling_keys(Schema& s) {
   s.option("coupling.mode", "two-way", {"two-way", "one-way"},
            "two-way: the caisson's wall velocity goes back into the flume; one-way: pressures to the DEM only.");
   s.option("coupling.scheme", "parallel", {"parallel", "serial", "implicit"},
-           "parallel: both sides advance at once; serial: flume first; implicit: iterate each window.");
+           "parallel: both sides advance at once; serial: flume first; implicit: repeat each window (flume, then "
+           "DEM with its pressures) until the caisson's velocity converges, Aitken-relaxed.");
   s.real("coupling.max_window", 0.01, "s", Range::positive(), "Longest coupling window.");
   s.real("coupling.heartbeat_timeout", 30.0, "s", Range::closed(0.1, 3600.0),
          "A side whose solver loop has not beaten its heartbeat for this long is declared hung: the run stops.");
@@ -16,6 +17,20 @@ void declare_coupling_keys(Schema& s) {
           "Added-mass stabilisation of the explicit schemes: the DEM moves the caisson with this much extra inertia "
           "(x, y, rotation; per dem.thickness) and the matching force from the lagged acceleration. Stable when above "
           "(m_a,true - m) / 2 per direction; 0: none.");
+  s.real("coupling.tolerance", 1e-3, "-", Range::open(0.0, 1.0),
+         "implicit: a window is accepted when its residual, the DEM's caisson velocity at the window's end minus the "
+         "pass's guess (|du, dv, L domega|, L the panels' half-diagonal; m/s), is below this fraction of |g| x the "
+         "window (the velocity gravity gives in one window): the fluid force the two sides disagree on, as a fraction "
+         "of the caisson's weight.");
+  s.integer("coupling.max_iterations", 50, "-", Range::closed(1, 1000),
+            "implicit: most passes over a window; a window that has not converged by then is accepted as it is, "
+            "with a warning the first time and a count at the end.");
+  s.real("coupling.relaxation", 0.5, "-", Range::open(0.0, 1.0),
+         "implicit: the relaxation of the first update of the first window; Aitken's factor after that.");
+  s.integer("coupling.growth_windows", 6, "-", Range::closed(0, 1000),
+            "parallel, serial: stop the run when the change of the caisson's velocity between windows has grown "
+            "geometrically (x1.3 or more a window) over this many windows in a row: the added-mass instability of "
+            "the explicit exchange; 0: no check.");
   s.integer("coupling.max_panels", 4096, "-", Range::closed(1, 1 << 24),
             "Most panels the shared-memory segment holds (the flume's caisson panels must fit).");
 }

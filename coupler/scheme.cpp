@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 
 #include "cosim/errors.hpp"
@@ -53,7 +54,16 @@ void Coordinator::wait_ready(double timeout_s) {
     }
     usleep(2000);
   }
-  (void)seg_.panel_count();  // checked against the capacity
+  // the residual's lever for omega: the half-diagonal of the panels' box
+  const std::size_t n = seg_.panel_count();  // checked against the capacity
+  const auto P = seg_.panels();
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i)
+    x0 = std::min(x0, P[5 * i]), x1 = std::max(x1, P[5 * i]), y0 = std::min(y0, P[5 * i + 1]),
+    y1 = std::max(y1, P[5 * i + 1]);
+  L_ = n > 0 ? 0.5 * std::hypot(x1 - x0, y1 - y0) : 0.0;
+  aitken_.emplace(it_.relaxation, L_);
+  if (scheme_ != Scheme::Implicit && h.mode == 0) watch_.emplace(it_.growth_windows, L_, it_.gravity);
   h.state.store(static_cast<std::uint32_t>(RunState::Running));
 }
 
@@ -74,18 +84,25 @@ void Coordinator::wait_done(Side s) {
   }
 }
 
-WindowReport Coordinator::run_window(double t0, double t_end) {
-  auto start = std::chrono::steady_clock::now();
+double Coordinator::open_window(double t0, double t_end) {
   Header& h = seg_.header();
-  SideBlock& flume = h.side[0];
-  SideBlock& dem = h.side[1];
-  double proposal = flume.proposed_dt > 0 ? flume.proposed_dt : max_window_;
+  double proposal = h.side[0].proposed_dt > 0 ? h.side[0].proposed_dt : max_window_;
   double dt = std::min({proposal, max_window_, t_end - t0});
   // Do not leave a sliver of a window at the end.
   if (t_end - (t0 + dt) < 1e-9 * std::max(1.0, t_end)) dt = t_end - t0;
   h.window_start = t0;
   h.window_end = t0 + dt;
   h.window_seq.fetch_add(1);
+  return dt;
+}
+
+WindowReport Coordinator::run_window(double t0, double t_end) {
+  if (scheme_ == Scheme::Implicit) return run_implicit(t0, t_end);
+  auto start = std::chrono::steady_clock::now();
+  Header& h = seg_.header();
+  SideBlock& flume = h.side[0];
+  SideBlock& dem = h.side[1];
+  open_window(t0, t_end);
   if (scheme_ == Scheme::Parallel) {
     flume.go.post();
     dem.go.post();
@@ -113,7 +130,69 @@ WindowReport Coordinator::run_window(double t0, double t_end) {
   double busy =
       scheme_ == Scheme::Parallel ? std::max(r.flume_seconds, r.dem_seconds) : r.flume_seconds + r.dem_seconds;
   r.exchange_seconds = std::max(0.0, total - busy);
+  last_t_end_ = r.t_end;
+  if (watch_) {  // the DEM's velocity at this window's end, swapped in for the flume
+    const auto k = seg_.caisson(h.velocity_read.load());
+    if (auto finding = watch_->feed(r.t_end, r.dt, {k[3], k[4], k[5]})) throw CouplingUnstable(*finding);
+  }
   return r;
+}
+
+// One window of the implicit scheme (scheme.hpp, relaxation.hpp): passes flume -> DEM with the
+// guess of the caisson's velocity at the window's end, until the DEM's answer agrees with it.
+WindowReport Coordinator::run_implicit(double t0, double t_end) {
+  const auto start = std::chrono::steady_clock::now();
+  Header& h = seg_.header();
+  SideBlock& flume = h.side[0];
+  SideBlock& dem = h.side[1];
+  const double dt = open_window(t0, t_end);
+  const std::span<double> guess = seg_.caisson(h.velocity_read.load());    // what the flume reads
+  const std::span<double> got = seg_.caisson(1 - h.velocity_read.load());  // what the DEM writes
+  // The first guess: the last window's velocity carried on with its mean acceleration.
+  Motion x{}, y{};
+  for (int i = 0; i < 3; ++i) x[i] = accepted_[i] + accel_[i] * dt;
+  aitken_->new_window();
+  const double tolerance = it_.tolerance * it_.gravity * dt;
+  WindowReport r;
+  for (std::uint32_t k = 0;; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      guess[i] = got[i];  // the position: the DEM's last (the flume's small-displacement check)
+      guess[3 + i] = x[i];
+      guess[6 + i] = (x[i] - accepted_[i]) / dt;  // the window's mean acceleration to the guess
+    }
+    h.iteration.store(k);
+    flume.go.post();
+    wait_done(Side::Flume);
+    h.pressure_read.store(1 - h.pressure_read.load());
+    dem.go.post();
+    wait_done(Side::Dem);
+    r.flume_seconds += flume.window_seconds;
+    r.dem_seconds += dem.window_seconds;
+    y = {got[3], got[4], got[5]};
+    const Motion res{y[0] - x[0], y[1] - x[1], y[2] - x[2]};
+    r.residual = motion_norm(res, L_);
+    r.iterations = k + 1;
+    if (r.residual <= tolerance) break;
+    if (int(k) + 1 >= it_.max_iterations) {
+      r.converged = false;
+      break;
+    }
+    x = aitken_->update(x, res);
+  }
+  for (int i = 0; i < 3; ++i) accel_[i] = (y[i] - accepted_[i]) / dt;
+  accepted_ = y;
+  r.t_end = h.window_end;
+  r.dt = h.window_end - h.window_start;
+  r.substeps = dem.substeps;
+  r.flume_power = flume.power;
+  r.dem_power = dem.power;
+  r.exchange_seconds = std::max(0.0, seconds_since(start) - r.flume_seconds - r.dem_seconds);
+  last_t_end_ = r.t_end;
+  return r;
+}
+
+std::string Coordinator::growth_so_far() const {
+  return watch_ && watch_->run() >= 2 ? watch_->describe(last_t_end_) : std::string();
 }
 
 void Coordinator::finish() {

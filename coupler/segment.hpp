@@ -31,7 +31,7 @@
 namespace coupler {
 
 inline constexpr std::uint64_t kMagic = 0x47455350494d534fULL;  // "OSMIPSEG": cosim segment
-inline constexpr std::uint32_t kProtocolVersion = 2;
+inline constexpr std::uint32_t kProtocolVersion = 3;
 /// Values in a caisson buffer (see the layout above).
 inline constexpr std::size_t kCaissonValues = 9;
 
@@ -73,11 +73,15 @@ struct Header {
   std::uint64_t panel_hash = 0;
   // The run's coupling settings, written by the coordinator before the solvers start; each solver
   // checks them against its own reading of the case (the handshake).
-  double max_window = 0;                        // coupling.max_window (s)
-  std::uint32_t mode = 0;                       // 0 two-way, 1 one-way
-  std::uint32_t scheme = 0;                     // 0 parallel, 1 serial
-  double window_start = 0, window_end = 0;      // s: the open window [start, end]
-  std::atomic<std::uint64_t> window_seq{0};     // 1, 2, ...: the window being worked on
+  double max_window = 0;                     // coupling.max_window (s)
+  std::uint32_t mode = 0;                    // 0 two-way, 1 one-way
+  std::uint32_t scheme = 0;                  // 0 parallel, 1 serial, 2 implicit
+  double window_start = 0, window_end = 0;   // s: the open window [start, end]
+  std::atomic<std::uint64_t> window_seq{0};  // 1, 2, ...: the window being worked on
+  // implicit: the pass over the window being worked on, 0 the first; above 0 the window is
+  // repeated (each side restores its window-start state first and drops what the last pass would
+  // have written). A new window (window_seq) accepts the last pass of the one before.
+  std::atomic<std::uint32_t> iteration{0};
   std::atomic<std::uint32_t> pressure_read{0};  // buffer the DEM reads (the flume writes the other)
   std::atomic<std::uint32_t> velocity_read{0};  // buffer the flume reads (the DEM writes the other)
   SideBlock side[2];

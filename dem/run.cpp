@@ -237,6 +237,11 @@ class Output {
   cosim::h5::Series* diagnostics_ = nullptr;
   cosim::h5::Series* caisson_series_ = nullptr;
   std::vector<double> state_, times_;
+
+ public:
+  /// A coupling window that may be repeated: its rows are held (hold), dropped when it is
+  /// repeated (take_back), written when it is accepted (release).
+  cosim::h5::HeldRows window_rows{file_, times_};
 };
 
 /// Rows are due every `interval` seconds of simulated time (0: every step), whatever the step.
@@ -355,10 +360,13 @@ void check_panels(const CaseScene& cs, const InterfaceRecord& rec) {
 /// the flume's (the handshake), then, window by window, hold the pressures it gets over
 /// ceil(window / dem.dt) equal sub-steps that end at the window's end exactly, and hand back the
 /// caisson's rigid state: each panel's velocity, x, y, theta, u, v, omega and the window's mean
-/// acceleration. `after_step(k, dt, last)` is the run's per-step work (rows, checks).
-template <class AfterStep>
-void run_windows(const std::string& segment, const cosim::Case& c, const CaseScene& cs, Simulation& sim,
-                 AfterStep&& after_step, bool quiet) {
+/// acceleration. `after_step(k, dt, last)` is the run's per-step work (rows, checks). Implicit:
+/// each window's first pass saves the window-start state (`save`: the simulation's and the run
+/// loop's) and holds the rows; a repeated pass restores it (`restore`) and drops them; the next
+/// window, or the run's end, accepts the last pass and writes them.
+template <class AfterStep, class Save, class Restore>
+void run_windows(const std::string& segment, const cosim::Case& c, const CaseScene& cs, Simulation& sim, Output& out,
+                 AfterStep&& after_step, Save&& save, Restore&& restore, bool quiet) {
   const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
   coupler::Endpoint ep(segment, coupler::Side::Dem, 600.0);
   const double dem_dt = sim.dt(), end = c.real("run.end_time"), tol = 1e-9 * std::max(1.0, end);
@@ -393,8 +401,24 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
     // The flume's pressures of a window reflect the caisson's acceleration of the window before
     // (serial) or of the one before that (parallel): the accelerations handed over, newest first.
     std::array<std::array<double, 3>, 2> handed{};
+    const bool implicit = settings.scheme == 2;
+    long saved_step = 0;
     while (auto w = ep.next_window()) {
+      if (implicit && w->iteration == 0) {
+        out.window_rows.release();
+        save();
+        saved_step = step;
+        out.window_rows.hold();
+      } else if (implicit) {
+        restore();
+        step = saved_step;
+        out.window_rows.take_back();
+      }
       load.lagged_accel = handed[settings.scheme == 1 ? 0 : 1];
+      if (implicit) {  // the flume's pressures of this pass carry the guess's acceleration
+        const auto g = ep.caisson_in();
+        load.lagged_accel = {g[6], g[7], g[8]};
+      }
       const auto t0 = std::chrono::steady_clock::now();
       const auto p = ep.pressure_in();
       std::copy(p.begin(), p.end(), load.pressure.begin());
@@ -432,6 +456,7 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
       ep.finish_window(0.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                        static_cast<std::uint32_t>(n), power);
     }
+    out.window_rows.release();  // the last window's last pass is accepted (or the run stopped in it)
     if (ep.state() != coupler::RunState::Finished)
       throw cosim::RunError(
           fmt::format("t = {:.6g} s: the coupler stopped the run (the other side failed, or a "
@@ -542,9 +567,25 @@ int run_case(const cosim::RunOptions& o) {
       progress.update(sim.time(), fmt::format("{} contacts, overlap {:.2f} %", sim.contacts().contacts, 100 * ov));
     cosim::check_interrupt();
   };
+  // the run loop's own state, which a repeated coupling window takes back with the simulation
+  Simulation::State saved;
+  struct Watch {
+    double worst, worst_time, worst_since_row;
+    bool warned;
+    RowClock series, snapshot;
+  } saved_watch{0, 0, 0, false, series_clock, snapshot_clock};
+  auto save = [&] {
+    sim.save(saved);
+    saved_watch = {worst, worst_time, worst_since_row, warned, series_clock, snapshot_clock};
+  };
+  auto restore = [&] {
+    sim.restore(saved);
+    worst = saved_watch.worst, worst_time = saved_watch.worst_time, worst_since_row = saved_watch.worst_since_row;
+    series_clock = saved_watch.series, snapshot_clock = saved_watch.snapshot;  // a warning stays given
+  };
   try {
     if (!o.attach.empty()) {
-      run_windows(o.attach, c, cs, sim, after_step, o.quiet);
+      run_windows(o.attach, c, cs, sim, out, after_step, save, restore, o.quiet);
     } else {
       for (long k = 1; k <= steps; ++k) {
         plan.before_step(sim);

@@ -22,6 +22,16 @@ Simulation::Simulation(Scene scene) : scene_(std::move(scene)) {
   }
 }
 
+void Simulation::save(State& into) const {
+  into.scene = scene_, into.neighbors = neighbors_, into.stats = stats_, into.thread_forces = thread_forces_;
+  into.panels = panels_, into.search_totals = search_totals_, into.t = t_, into.steps = steps_;
+}
+
+void Simulation::restore(const State& from) {
+  scene_ = from.scene, neighbors_ = from.neighbors, stats_ = from.stats, thread_forces_ = from.thread_forces;
+  panels_ = from.panels, search_totals_ = from.search_totals, t_ = from.t, steps_ = from.steps;
+}
+
 void Simulation::step() {
   using clock = std::chrono::steady_clock;
   auto mark = clock::now();

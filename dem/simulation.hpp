@@ -53,6 +53,22 @@ class Simulation {
     long searches = 0, iterations = 0, fallbacks = 0, contact_steps = 0;  // contact_steps: closed contacts x steps
   };
   const SearchTotals& search_totals() const { return search_totals_; }
+  /// Everything that evolves: the scene (particles, bodies, the step), the neighbour lists with
+  /// their tangential springs, the superquadrics' angle caches, the panel load, time and counts.
+  /// A coupling window that the implicit scheme repeats starts again from it, to the last bit
+  /// (test_dem_core). Phase times are wall time spent and are not taken back.
+  struct State {
+    Scene scene;
+    NeighborList neighbors;
+    ContactStats stats;
+    ThreadForces thread_forces;
+    PanelLoad panels;
+    SearchTotals search_totals;
+    double t = 0;
+    long steps = 0;
+  };
+  void save(State& into) const;
+  void restore(const State& from);
   /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
   /// from the half-step velocities.
   double kinetic_energy() const;

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <any>
 #include <cmath>
 #include <optional>
 
@@ -58,6 +59,15 @@ class Radiating final : public Boundary {
     const double surface = level_ + eta_;
     const double u = U_ * depth_ / std::max(depth_ + eta_, 0.1 * depth_);
     for (int m = 0; m < faces_.n; ++m) un[faces_.face(m)] = g.yf[std::size_t(m)] < surface ? u : 0.0;
+  }
+  struct State {
+    waves::ActiveAbsorber absorber;
+    double eta, mean, U;
+  };
+  std::any save() const override { return State{*absorber_, eta_, mean_, U_}; }
+  void restore(const std::any& saved) override {
+    const State& s = std::any_cast<const State&>(saved);
+    absorber_ = s.absorber, eta_ = s.eta, mean_ = s.mean, U_ = s.U;
   }
   std::string describe() const override {
     return fmt::format(

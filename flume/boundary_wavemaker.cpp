@@ -230,6 +230,20 @@ class WaveMaker final : public Boundary {
       F_in[std::size_t(m)] = std::clamp((surface - g.yf[std::size_t(m)]) / g.dy[std::size_t(m)], 0.0, 1.0);
   }
 
+  struct State {
+    double t_end, r_end, eta_end, eta_mid, correction, mean_error;
+    std::vector<double> uw, ww;
+    std::optional<waves::ActiveAbsorber> absorber;
+  };
+  std::any save() const override {
+    return State{t_end_, r_end_, eta_end_, eta_mid_, correction_, mean_error_, uw_, ww_, absorber_};
+  }
+  void restore(const std::any& saved) override {
+    const State& s = std::any_cast<const State&>(saved);
+    t_end_ = s.t_end, r_end_ = s.r_end, eta_end_ = s.eta_end, eta_mid_ = s.eta_mid;
+    correction_ = s.correction, mean_error_ = s.mean_error, uw_ = s.uw, ww_ = s.ww, absorber_ = s.absorber;
+  }
+
   std::string describe() const override {
     if (kind_ != InputKind::periodic) return describe_non_periodic();
     const waves::Validity v = theory_->validity();

@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <any>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "cosim/errors.hpp"
 #include "parallel.hpp"
@@ -124,6 +126,50 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
 }
 
 Flume::~Flume() = default;
+
+// ---------------------------------------------------------------------------------------------
+// The window-start state of a coupling window that may be repeated. What is left out is
+// rebuilt by every step before it is read: the face and porous coefficients, the mass fluxes, the
+// predictor's accelerations, the solver's work arrays and multigrid levels, the VOF's fluxes.
+
+struct Flume::SavedState {
+  Fields f;
+  double t = 0, dt_prev = 0, next_stop = 0;
+  bool first = true;
+  double inflow_total = 0, source_total = 0, divergence_total = 0, overtopping_total = 0;
+  std::array<double, 3> caisson_vel{}, caisson_acc{};
+  std::vector<int> src_cell;  // the last step's sources: the next step's VOF adds their water
+  std::vector<double> src_rate;
+  StepLog log;
+  std::array<std::any, 4> sides;
+};
+
+void Flume::save_state() {
+  if (!saved_) saved_ = std::make_unique<SavedState>();
+  SavedState& s = *saved_;
+  s.f = f_;
+  s.t = t_, s.dt_prev = dt_prev_, s.next_stop = next_stop_, s.first = first_;
+  s.inflow_total = inflow_total_, s.source_total = source_total_, s.divergence_total = divergence_total_;
+  s.overtopping_total = overtopping_total_;
+  s.caisson_vel = caisson_vel_, s.caisson_acc = caisson_acc_;
+  s.src_cell = src_cell_, s.src_rate = src_rate_;
+  s.log = log_;
+  for (int k = 0; k < 4; ++k) s.sides[k] = sides_[k]->save();
+}
+
+void Flume::restore_state() {
+  if (!saved_) throw std::logic_error("Flume::restore_state before save_state");
+  const SavedState& s = *saved_;
+  f_ = s.f;
+  t_ = s.t, dt_prev_ = s.dt_prev, next_stop_ = s.next_stop, first_ = s.first;
+  inflow_total_ = s.inflow_total, source_total_ = s.source_total, divergence_total_ = s.divergence_total;
+  overtopping_total_ = s.overtopping_total;
+  caisson_vel_ = s.caisson_vel, caisson_acc_ = s.caisson_acc;
+  src_cell_ = s.src_cell, src_rate_ = s.src_rate;
+  log_ = s.log;
+  for (int k = 0; k < 4; ++k) sides_[k]->restore(s.sides[k]);
+  courant_rate_ = -1;
+}
 
 // ---------------------------------------------------------------------------------------------
 // The step.

@@ -84,6 +84,12 @@ class Flume {
     caisson_vel_ = velocity;
     caisson_acc_ = acceleration;
   }
+  /// Save / restore the whole evolving state: fields, time, the dt history and first-step flag,
+  /// the budget totals, the sides' own state (absorption filters, a paddle's velocity), the
+  /// caisson's motion, the last step's volume sources and its log. A coupling window that the
+  /// implicit scheme repeats starts again from it and repeats to the last bit (test flume_caisson).
+  void save_state();
+  void restore_state();
   /// Water that has crossed the caisson's top past its back since the start (m^2, shoreward +).
   double overtopping_total() const { return overtopping_total_; }
   /// Water the volume sources (the moving caisson's walls) have added since the start (m^2).
@@ -176,6 +182,8 @@ class Flume {
   mutable double courant_rate_ = -1;  // courant(1.0) of the current velocities; < 0: not yet scanned
   bool first_ = true;
   StepLog log_;
+  struct SavedState;
+  std::unique_ptr<SavedState> saved_;
 };
 
 }  // namespace flume

@@ -168,6 +168,11 @@ class Output {
   cosim::h5::Series* interface_ = nullptr;
   std::vector<double> probe_x_, eta_, uc_, vc_, times_, panel_p_;
   double still_;
+
+ public:
+  /// A coupling window that may be repeated: its rows are held (hold), dropped when it is
+  /// repeated (take_back), written when it is accepted (release).
+  cosim::h5::HeldRows window_rows{file_, times_};
 };
 
 /// Memory the machine can give now (MemAvailable of /proc/meminfo), bytes; 0 when unknown.
@@ -219,9 +224,12 @@ void take_caisson_motion(const cosim::Case& c, Config& cfg) {
 /// step, then, window by window, take the DEM's caisson motion (two-way), step to the window's
 /// end exactly, hand over the panel pressures and write the /interface row of the window (the
 /// pressures the DEM got: this window's end in the serial scheme, the one before in parallel).
-template <class OneStep, class Log>
+/// Implicit: each window's first pass saves the window-start state (`save`: the flume's and the
+/// run loop's) and holds the output rows; a repeated pass restores it (`restore`) and drops them;
+/// the next window, or the run's end, accepts the last pass and writes them.
+template <class OneStep, class Log, class Save, class Restore>
 void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Output& output, OneStep&& one_step,
-                 double eps, Log&& log) {
+                 double eps, Log&& log, Save&& save, Restore&& restore) {
   const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
   coupler::Endpoint ep(segment, coupler::Side::Flume);
   const Numerics& n = fl.config().numerics;
@@ -252,8 +260,19 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
     double cell_min = INFINITY;
     for (const Panel& q : fl.caisson()->panels()) cell_min = std::min(cell_min, 2 * q.delta);
     bool warned = false;
+    const bool implicit = settings.scheme == 2;
+    long repeated = 0;
     while (auto w = ep.next_window()) {
       const auto t0 = std::chrono::steady_clock::now();
+      if (implicit && w->iteration == 0) {
+        output.window_rows.release();
+        save();
+        output.window_rows.hold();
+      } else if (implicit) {
+        restore();
+        output.window_rows.take_back();
+        ++repeated;
+      }
       if (settings.mode == 0) {
         const auto k = ep.caisson_in();
         vel = {k[3], k[4], k[5]};
@@ -277,7 +296,7 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
       last_window = w->t1 - w->t0;
       fl.panel_pressures(p_now);
       std::copy(p_now.begin(), p_now.end(), ep.pressure_out().begin());
-      output.interface_row(w->t1, settings.scheme == 1 ? p_now : p_got, fl);
+      output.interface_row(w->t1, settings.scheme != 0 ? p_now : p_got, fl);
       p_got = p_now;
       // the fluid's work rate on the caisson: -sum p (w . n) L with the walls' motion of the window
       fl.caisson()->normal_velocity(vel, wn);
@@ -286,6 +305,9 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
       ep.finish_window(proposal(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0,
                        power);
     }
+    output.window_rows.release();  // the last window's last pass is accepted (or the run stopped in it)
+    if (implicit)
+      log(fmt::format("implicit: {} windows repeated (the flume restored its window-start state)", repeated));
     if (ep.state() != coupler::RunState::Finished)
       throw cosim::RunError(
           fmt::format("t = {:.6g} s: the coupler stopped the run (the other side failed, or a "
@@ -373,7 +395,6 @@ int run_case(const cosim::RunOptions& o) {
   const double dt_fields = c.real("flume.output.fields_interval");
   const double dt_probes = c.real("flume.output.probe_interval");
   const double dt_iface = c.real("flume.output.interface_interval");
-  double next_fields = 0, next_probes = 0, next_iface = 0;
   // The small-displacement check: the caisson keeps its cells, so its displacement is to stay a
   // fraction of the smallest cell beside it.
   const Caisson* cs = fl.caisson();
@@ -413,12 +434,26 @@ int run_case(const cosim::RunOptions& o) {
   const double V0 = fl.water_volume();
   const double cpu0 = cpu_seconds();
   cosim::Progress progress(kProgram, t_end, o.quiet);
-  double poisson_s = 0, check_seconds = 0, clipped = 0;
-  long steps = 0, max_iter = 0, floor_solves = 0, checks = 0;
+  double poisson_s = 0, check_seconds = 0;
+  long checks = 0;
+  // What the loop counts per step: a repeated coupling window restores it with the flume.
+  struct Tally {
+    long steps = 0, max_iter = 0, floor_solves = 0;
+    double clipped = 0, next_fields = 0, next_probes = 0, next_iface = 0;
+    std::vector<long> limit_count;
+  } tally, saved_tally;
+  long& steps = tally.steps;
+  long& max_iter = tally.max_iter;
+  long& floor_solves = tally.floor_solves;
+  double& clipped = tally.clipped;
+  double& next_fields = tally.next_fields;
+  double& next_probes = tally.next_probes;
+  double& next_iface = tally.next_iface;
   // COSIM_POISON_STEP=N puts a NaN into u after step N: how the tests reach the guards.
   const char* poison = std::getenv("COSIM_POISON_STEP");
   const long poison_step = poison ? std::atol(poison) : -1;
-  std::vector<long> limit_count(fl.limit_names().size(), 0);
+  std::vector<long>& limit_count = tally.limit_count;
+  limit_count.assign(fl.limit_names().size(), 0);
   // ---- the time loop: step (limit dt, advect VOF, update properties, predict, project, correct), output
   output.snapshot(fl);
   output.finish(fl);  // the grid and the first snapshot are on disk before the first step
@@ -479,8 +514,16 @@ int run_case(const cosim::RunOptions& o) {
     }
     progress.update(fl.time(), fmt::format("dt {:.3g} s  Co {:.2f}  CG {}", s.dt, s.max_courant, s.poisson_iterations));
   };
+  auto save = [&] {
+    fl.save_state();
+    saved_tally = tally;
+  };
+  auto restore = [&] {
+    fl.restore_state();
+    tally = saved_tally;
+  };
   if (coupled)
-    run_windows(o.attach, c, fl, output, one_step, eps, log);
+    run_windows(o.attach, c, fl, output, one_step, eps, log, save, restore);
   else
     while (fl.time() < t_end - eps) one_step(t_end);
   // ----

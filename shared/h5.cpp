@@ -194,7 +194,17 @@ void File::flush() {
   last_flush_ = std::chrono::steady_clock::now();
 }
 
+void File::hold() {
+  held_ = true;
+  for (auto& s : series_) s->mark();
+}
+
+void File::take_back() {
+  for (auto& s : series_) s->take_back();
+}
+
 bool File::maybe_flush() {
+  if (held_) return false;
   auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_flush_).count() < interval_) return false;
   flush();
@@ -256,6 +266,12 @@ void Series::append(double t, std::initializer_list<std::span<const double>> col
   pending_time_.push_back(t);
 }
 
+void Series::take_back() {
+  pending_time_.resize(std::min(mark_, pending_time_.size()));
+  for (std::size_t c = 0; c < pending_.size(); ++c)
+    pending_[c].resize(std::min(pending_[c].size(), pending_time_.size() * row_size_[c]));
+}
+
 void Series::write_pending() {
   std::size_t n = pending_time_.size();
   if (n == 0 || broken_) return;
@@ -300,6 +316,7 @@ void Series::write_pending() {
   for (auto& p : pending_) p.clear();
   written_ += n;
   pending_time_.clear();
+  mark_ = 0;
   guard.done = true;
 }
 

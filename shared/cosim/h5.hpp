@@ -38,6 +38,10 @@ class Series {
   /// Append one row: time and one span per column, each of the column's row size.
   void append(double t, std::initializer_list<std::span<const double>> columns);
   std::size_t rows() const { return written_ + pending_time_.size(); }
+  /// Rows from here on may be taken back (File::hold).
+  void mark() { mark_ = pending_time_.size(); }
+  /// Drop the rows appended since the mark (unwritten: File::hold keeps them from a flush).
+  void take_back();
   const std::string& group() const { return group_; }
 
  private:
@@ -52,6 +56,7 @@ class Series {
   std::vector<double> pending_time_;
   std::vector<std::vector<double>> pending_;  // per column, rows concatenated
   std::size_t written_ = 0;
+  std::size_t mark_ = 0;           // pending rows before the mark
   std::vector<std::int64_t> ids_;  // dataset ids: time first, then columns
   bool broken_ = false;            // a write failed: nothing more is written (see write_pending)
  public:
@@ -82,6 +87,12 @@ class File {
   void flush();
   /// Flush when the interval has passed since the last flush; cheap to call every step.
   bool maybe_flush();
+  /// Rows of a computation that may be repeated (a coupling window the implicit scheme runs
+  /// again): hold() marks every series and keeps maybe_flush() from writing until release();
+  /// take_back() drops the rows appended since the last hold(). An explicit flush() writes all.
+  void hold();
+  void take_back();
+  void release() { held_ = false; }
   const std::string& path() const { return path_; }
 
   // for Series
@@ -94,9 +105,30 @@ class File {
   std::map<std::string, std::int64_t> groups_;
   std::vector<std::unique_ptr<Series>> series_;
   double interval_;
+  bool held_ = false;
   std::chrono::steady_clock::time_point last_flush_;
 };
 
+/// The rows of a computation that may be repeated (File::hold) and the snapshot times a writer
+/// keeps for its XDMF sidecar beside them, held, taken back and released together.
+class HeldRows {
+ public:
+  HeldRows(File& file, std::vector<double>& times) : file_(file), times_(times) {}
+  void hold() {
+    file_.hold();
+    kept_ = times_.size();
+  }
+  void take_back() {
+    file_.take_back();
+    times_.resize(kept_);
+  }
+  void release() { file_.release(); }
+
+ private:
+  File& file_;
+  std::vector<double>& times_;
+  std::size_t kept_ = 0;
+};
 /// Read a whole dataset as doubles (any numeric type); `shape` receives its dimensions.
 std::vector<double> read(const std::string& file, const std::string& dataset, std::vector<std::uint64_t>* shape);
 /// Read a string attribute ("/" for the root).

@@ -1,4 +1,6 @@
 cosim_add_test(NAME test_transport SOURCES test_transport.cpp LIBS coupler_transport LABELS unit)
+# The implicit scheme's passes and the explicit schemes' runaway watch, with stand-in partners.
+cosim_add_test(NAME test_coupler_implicit SOURCES test_implicit.cpp LIBS coupler_transport LABELS unit TIMEOUT 60)
 
 # `coupler run` end to end (the three executables) on cases/verification/coupled_caisson.toml.
 set(DEM_LAYOUT_CHECK "${CMAKE_SOURCE_DIR}/../shared/tools/check_layout.py" CACHE FILEPATH

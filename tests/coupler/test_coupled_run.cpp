@@ -173,6 +173,64 @@ TEST(Serial, RunsAndRecordsEveryWindow) {
   EXPECT_NEAR(t.back(), 0.3, 1e-12);
 }
 
+// The implicit scheme (DESIGN.md section 2): with no added mass, which makes the explicit
+// exchange run away (below), the passes over each window converge and the caisson settles to the
+// still-water buoyancy rho g B d = 1177.2 N/m (Archimedes, as above; bound 10 % as for the
+// explicit run with the added mass; measured 1151..1214 N/m over 0.5..1 s). Every window is
+// recorded with its passes and its residual below coupling.tolerance x |g| x window, and the rows
+// of the repeated passes are not written: one /interface row and one /caisson row per instant.
+TEST(Implicit, SettlesToTheBuoyancyWithoutAddedMass) {
+  const Result r = sh(coupler_run("implicit", "--set coupling.scheme=implicit --set coupling.added_mass=[0,0,0]"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = rows("implicit/coupling.h5", "/windows/time"), dt = rows("implicit/coupling.h5", "/windows/dt");
+  const auto passes = rows("implicit/coupling.h5", "/windows/iterations");
+  const auto residual = rows("implicit/coupling.h5", "/windows/residual");
+  const auto it = rows("implicit/flume.h5", "/interface/time"), f = rows("implicit/flume.h5", "/interface/force");
+  const auto ct = rows("implicit/dem.h5", "/caisson/time"), ft = rows("implicit/flume.h5", "/diagnostics/time");
+  ASSERT_EQ(it.size(), t.size());
+  double repeated = 0, worst = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(it[k], t[k], 1e-12) << "window " << k;
+    EXPECT_GE(passes[k], 1.0);
+    repeated += passes[k] > 1;
+    worst = std::max(worst, residual[k] / (1e-3 * 9.81 * dt[k]));  // coupling.tolerance's default
+  }
+  EXPECT_LE(worst, 1.0) << "a window accepted above the tolerance";
+  EXPECT_GT(repeated, 0.1 * double(t.size())) << "the added mass of the water makes windows repeat";
+  for (const auto* series : {&ct, &ft})
+    for (std::size_t k = 1; k < series->size(); ++k) ASSERT_GT((*series)[k], (*series)[k - 1]) << "row " << k;
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t k = 0; k < it.size(); ++k)
+    if (it[k] >= 0.5) lo = std::min(lo, f[3 * k + 1]), hi = std::max(hi, f[3 * k + 1]);
+  std::printf(
+      "implicit, no added mass: %zu windows, %.0f repeated, largest residual %.2f of the tolerance; vertical "
+      "force over 0.5..1 s %.5g .. %.5g N/m (buoyancy 1177.2)\n",
+      t.size(), repeated, worst, lo, hi);
+  EXPECT_NEAR(lo, 1177.2, 0.1 * 1177.2);
+  EXPECT_NEAR(hi, 1177.2, 0.1 * 1177.2);
+  check_layout("implicit");
+}
+
+// The explicit exchange without the added mass runs away (the vertical force about doubles every
+// window pair from the first window, README): the coupler's watch stops it within milliseconds,
+// before the flume's dt collapses (at 7 ms), with exit 1 and a message that names the growth and
+// says to use the implicit scheme.
+TEST(Explicit, RunawayWithoutAddedMassIsStoppedSayingUseImplicit) {
+  const Result r = sh(coupler_run("runaway", "--set coupling.added_mass=[0,0,0] --set run.end_time=0.1"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("the coupling is unstable: the change of the caisson's velocity between windows grew from"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("in 6 windows in a row (parallel scheme, coupling.added_mass = [0, 0, 0])"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("use coupling.scheme = \"implicit\", or raise coupling.added_mass"), std::string::npos)
+      << r.output;
+  const auto t = rows("runaway/coupling.h5", "/windows/time");
+  ASSERT_GT(t.size(), 0u);
+  EXPECT_LT(t.back(), 0.005);
+}
+
 // A DEM that cuts its caisson differently (dem.panels.dx = 0.04 m: 10 panels a face where the
 // flume has 20) fails the handshake, which names both sides' values; exit 1, no segment left.
 TEST(Faults, PanelMismatchStopsTheRunNamingBothSides) {

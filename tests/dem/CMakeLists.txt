@@ -23,6 +23,8 @@ set_tests_properties(bench_dem_packing PROPERTIES LABELS bench TIMEOUT 1800)
 
 # The case file -> Scene mapping (needs the case loader).
 cosim_add_test(NAME test_dem_case_scene SOURCES test_case_scene.cpp LIBS dem_run LABELS unit TIMEOUT 60)
+# A coupling window repeated (the implicit scheme): restored and run again, to the last bit.
+cosim_add_test(NAME test_dem_repeat_window SOURCES test_repeat_window.cpp LIBS dem_run LABELS unit TIMEOUT 60)
 
 # Guards: coincident discs, overlaps at the start, non-finite states (core and executable).
 cosim_add_test(NAME test_dem_guards SOURCES test_guards.cpp LIBS dem_core cosim_shared LABELS unit TIMEOUT 60)

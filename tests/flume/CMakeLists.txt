@@ -108,6 +108,8 @@ set_tests_properties(flume_porous_dambreak PROPERTIES LABELS quick TIMEOUT 300)
 # The caisson: panel pressures and force in still water (hydrostatic, uplift from the pores), an
 # outline off the faces refused, a moving wall as a piston against Biesel (kh = 1).
 cosim_add_test(NAME flume_caisson SOURCES test_caisson.cpp LIBS flume_case LABELS quick TIMEOUT 300)
+# A coupling window repeated (the implicit scheme): restored and run again, to the last bit.
+cosim_add_test(NAME flume_repeat_window SOURCES test_repeat_window.cpp LIBS flume_case LABELS unit TIMEOUT 120)
 # Standing waves on a fixed vertical caisson against Sainflou (force under crest and trough, profile).
 add_test(NAME flume_wall_pressure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wall_pressure.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wall_pressure)

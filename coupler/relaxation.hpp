@@ -1,0 +1,74 @@
+// The relaxation layer of the coupling (STYLE.md 6): what the implicit scheme does between two
+// passes over a window, and what the explicit schemes watch for between two windows.
+//
+// The unknown of a window is the caisson's rigid velocity at its end, x = (u, v, omega). A pass
+// is the fixed-point map H: the flume runs the window with the guess x (its walls move at x, its
+// panel pressures carry the window's mean acceleration (x - x_0) / dt), then the DEM runs it with
+// those pressures and ends at H(x). The residual r = H(x) - x is measured in the norm
+//
+//   |r| = sqrt(r_u^2 + r_v^2 + (L r_omega)^2)   (m/s),   L the panels' half-diagonal (m)
+//
+// (the velocity of a corner of the caisson). The water's added mass M_a makes H steep, dH/dx ~
+// -M_a / m: plain iteration diverges for M_a > m, as the explicit exchange does. Aitken's
+// dynamic relaxation (Irons & Tuck 1969; Kuttler & Wall 2008, Comput. Mech. 43:61, eq. 44)
+//
+//   x_{k+1} = x_k + w_k r_k,   w_k = -w_{k-1} r_{k-1} . (r_k - r_{k-1}) / |r_k - r_{k-1}|^2
+//
+// is the secant step of the scalar problem: for a linear H it converges in two or three passes,
+// whatever the ratio. The first update of a window takes the last window's factor (the added
+// mass changes slowly), the first window the case's coupling.relaxation.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+
+namespace coupler {
+
+using Motion = std::array<double, 3>;  // u, v (m/s), omega (rad/s)
+
+/// |a| in the norm above (m/s).
+double motion_norm(const Motion& a, double L);
+
+class Aitken {
+ public:
+  Aitken(double initial_relaxation, double L) : omega_(initial_relaxation), L_(L) {}
+  /// A new window: forget the last residual, keep the factor (bounded to [0.01, 1]).
+  void new_window();
+  /// The next guess from the guess x and its residual r.
+  Motion update(const Motion& x, const Motion& r);
+  double factor() const { return omega_; }
+
+ private:
+  double dot(const Motion& a, const Motion& b) const;
+  double omega_, L_;
+  Motion last_r_{};
+  bool have_last_ = false;
+};
+
+/// The explicit schemes' instability: the change of the caisson's velocity from one window to the
+/// next, d_n = |u_n - u_{n-1}| in the norm above, growing by kFactor or more a window, measured
+/// over two windows (d_n >= kFactor^2 d_{n-2}: the parallel scheme's lag of two windows makes the
+/// changes grow in pairs, x2.5 then x1.05 measured), in `windows` windows in a row. The added-mass
+/// instability grows so from the first windows (x1.5 a window in parallel, x(M_a / m) in serial);
+/// a flow changes d smoothly. Changes below kFloor x |g| dt (round-off at rest) are not counted.
+class GrowthWatch {
+ public:
+  static constexpr double kFactor = 1.3, kFloor = 1e-6;
+  GrowthWatch(int windows, double L, double gravity) : windows_(windows), L_(L), g_(gravity) {}
+  /// Feed the velocity at a window's end; returns the finding once the growth has lasted
+  /// `windows` windows (nothing while it has not, or when the check is off: windows = 0).
+  std::optional<std::string> feed(double t_end, double dt, const Motion& velocity);
+  /// Windows of growth in a row so far, and the finding so far (for a side's failure message).
+  int run() const { return run_; }
+  std::string describe(double t_end) const;
+
+ private:
+  int windows_;
+  double L_, g_;
+  Motion last_{};
+  double change_[2] = {0, 0}, t_[2] = {0, 0};  // d and the window's end, one and two windows back
+  double first_change_ = 0, first_t_ = 0, last_change_ = 0;
+  int fed_ = 0, run_ = 0, span_ = 0;
+};
+
+}  // namespace coupler
