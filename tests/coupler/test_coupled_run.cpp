@@ -209,6 +209,17 @@ TEST(Implicit, SettlesToTheBuoyancyWithoutAddedMass) {
   EXPECT_NEAR(lo, 1177.2, 0.1 * 1177.2);
   EXPECT_NEAR(hi, 1177.2, 0.1 * 1177.2);
   check_layout("implicit");
+  // dem.h5 holds the accepted passes only: a replay of the recorded (accepted) pressures window by
+  // window gives its trajectory to the last bit (no added mass: the pressures are all the force)
+  const Result replay = sh(kBin + "/dem run " + kCase + " --quiet --set run.end_time=" + std::to_string(kEnd) +
+                           " --replay " + kOut + "/implicit/run.h5 --out " + kOut + "/implicit_replay/dem.h5");
+  ASSERT_EQ(replay.code, 0) << replay.output;
+  const auto x1 = rows("implicit/dem.h5", "/caisson/position"),
+             x2 = rows("implicit_replay/dem.h5", "/caisson/position");
+  ASSERT_EQ(x1.size(), x2.size());
+  double diff = 0;
+  for (std::size_t k = 0; k < x1.size(); ++k) diff = std::max(diff, std::abs(x1[k] - x2[k]));
+  EXPECT_EQ(diff, 0.0) << "dem.h5 is not the trajectory of the accepted passes";
 }
 
 // The explicit exchange without the added mass runs away (the vertical force about doubles every
