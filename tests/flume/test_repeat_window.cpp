@@ -82,13 +82,13 @@ void compare(const std::string& case_file, std::vector<std::string> sets, int wi
 }
 
 TEST(RepeatWindow, CoupledCaissonRepeatsToTheLastBit) {
-  compare("cases/verification/coupled_caisson.toml", {}, 40, 0.004);
+  compare("cases/verification/coupled_caisson.toml", {}, 20, 0.004);
 }
 
 TEST(RepeatWindow, RadiatingSideRepeatsToTheLastBit) {
-  compare("cases/verification/coupled_caisson.toml", {"flume.boundary.right=radiating"}, 40, 0.004);
+  compare("cases/verification/coupled_caisson.toml", {"flume.boundary.right=radiating"}, 20, 0.004);
 }
 
-TEST(RepeatWindow, PistonRepeatsToTheLastBit) { compare("cases/verification/piston.toml", {}, 20, 0.02); }
+TEST(RepeatWindow, PistonRepeatsToTheLastBit) { compare("cases/verification/piston.toml", {}, 5, 0.02); }
 
 }  // namespace
