@@ -129,6 +129,32 @@ TEST(Implicit, PassesConvergeToTheMonolithicSolution) {
   EXPECT_NEAR(v, exact, 1e-8 * std::abs(exact));
 }
 
+// coupling.max_iterations reached: the window is accepted as it is (not converged, its passes and
+// residual recorded) and the run goes on. In the first window the residual of a guess x is
+// r(x) = -0.05 - 5 x m/s (the DEM answers -0.05 - (M_a / m) x): the guess at rest leaves -0.05, the
+// relaxed one x = 0.5 x -0.05 leaves 0.075 m/s, and there the passes stop.
+TEST(Implicit, AWindowAtMaxIterationsIsAcceptedUnconverged) {
+  Segment seg = Segment::create(unique_segment_name(), 16);
+  seg.header().scheme = 2;
+  Partners run(seg.name());
+  Coordinator c(seg, Scheme::Implicit, kWindow, 5.0, [&](Side s) { return run.alive(s); });
+  Iteration it;
+  it.tolerance = 1e-9;
+  it.max_iterations = 2;
+  c.set_iteration(it);
+  c.wait_ready(10.0);
+  const WindowReport r = c.run_window(0.0, 1.0);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.iterations, 2u);
+  EXPECT_NEAR(r.residual, 0.075, 1e-12);
+  const WindowReport next = c.run_window(r.t_end, 1.0);
+  EXPECT_EQ(next.iterations, 2u);
+  c.finish();
+  const auto code = run.wait();
+  EXPECT_EQ(code[0], 0);
+  EXPECT_EQ(code[1], 0);
+}
+
 TEST(Implicit, TheExplicitRunawayIsStoppedWithTheGrowth) {
   Segment seg = Segment::create(unique_segment_name(), 16);
   seg.header().scheme = 1;
