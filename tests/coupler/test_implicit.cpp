@@ -96,15 +96,33 @@ struct Partners {
   bool alive(Side s) { return waitpid(pid[static_cast<int>(s)], nullptr, WNOHANG) == 0; }
 };
 
-TEST(Implicit, PassesConvergeToTheMonolithicSolution) {
+Segment segment_for(Scheme scheme) {
   Segment seg = Segment::create(unique_segment_name(), 16);
-  seg.header().scheme = 2;
-  Partners run(seg.name());
-  Coordinator c(seg, Scheme::Implicit, kWindow, 5.0, [&](Side s) { return run.alive(s); });
+  seg.header().scheme = scheme == Scheme::Implicit ? 2 : scheme == Scheme::Serial ? 1 : 0;
+  return seg;
+}
+
+/// A segment, the two stand-ins and the coordinator of `scheme`, ready for the first window.
+struct Coupled {
+  Segment seg;
+  Partners run;
+  Coordinator c;
+  Coupled(Scheme scheme, const Iteration& it)
+      : seg(segment_for(scheme)),
+        run(seg.name()),
+        c(seg, scheme, kWindow, 5.0, [this](Side s) { return run.alive(s); }) {
+    c.set_iteration(it);
+    c.wait_ready(10.0);
+  }
+};
+
+TEST(Implicit, PassesConvergeToTheMonolithicSolution) {
   Iteration it;
   it.tolerance = 1e-9;
-  c.set_iteration(it);
-  c.wait_ready(10.0);
+  Coupled k(Scheme::Implicit, it);
+  Segment& seg = k.seg;
+  Coordinator& c = k.c;
+  Partners& run = k.run;
   double t = 0;
   int most = 0, total = 0;
   const int windows = 50;
@@ -134,15 +152,12 @@ TEST(Implicit, PassesConvergeToTheMonolithicSolution) {
 // r(x) = -0.05 - 5 x m/s (the DEM answers -0.05 - (M_a / m) x): the guess at rest leaves -0.05, the
 // relaxed one x = 0.5 x -0.05 leaves 0.075 m/s, and there the passes stop.
 TEST(Implicit, AWindowAtMaxIterationsIsAcceptedUnconverged) {
-  Segment seg = Segment::create(unique_segment_name(), 16);
-  seg.header().scheme = 2;
-  Partners run(seg.name());
-  Coordinator c(seg, Scheme::Implicit, kWindow, 5.0, [&](Side s) { return run.alive(s); });
   Iteration it;
   it.tolerance = 1e-9;
   it.max_iterations = 2;
-  c.set_iteration(it);
-  c.wait_ready(10.0);
+  Coupled k(Scheme::Implicit, it);
+  Coordinator& c = k.c;
+  Partners& run = k.run;
   const WindowReport r = c.run_window(0.0, 1.0);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 2u);
@@ -156,14 +171,11 @@ TEST(Implicit, AWindowAtMaxIterationsIsAcceptedUnconverged) {
 }
 
 TEST(Implicit, TheExplicitRunawayIsStoppedWithTheGrowth) {
-  Segment seg = Segment::create(unique_segment_name(), 16);
-  seg.header().scheme = 1;
-  Partners run(seg.name());
-  Coordinator c(seg, Scheme::Serial, kWindow, 5.0, [&](Side s) { return run.alive(s); });
   Iteration it;
   it.growth_windows = 6;
-  c.set_iteration(it);
-  c.wait_ready(10.0);
+  Coupled k(Scheme::Serial, it);
+  Coordinator& c = k.c;
+  Partners& run = k.run;
   double t = 0;
   int n = 0;
   std::string finding;
