@@ -170,7 +170,7 @@ WindowReport Coordinator::run_implicit(double t0, double t_end) {
     r.dem_seconds += dem.window_seconds;
     y = {got[3], got[4], got[5]};
     const Motion res{y[0] - x[0], y[1] - x[1], y[2] - x[2]};
-    r.residual = motion_norm(res, L_);
+    r.residual = h.mode == 1 ? 0.0 : motion_norm(res, L_);  // one-way: the flume ignores the guess
     r.iterations = k + 1;
     if (r.residual <= tolerance) break;
     if (int(k) + 1 >= it_.max_iterations) {
