@@ -125,8 +125,6 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   }
 }
 
-Flume::~Flume() = default;
-
 // ---------------------------------------------------------------------------------------------
 // The window-start state of a coupling window that may be repeated. What is left out is
 // rebuilt by every step before it is read: the face and porous coefficients, the mass fluxes, the
@@ -143,6 +141,8 @@ struct Flume::SavedState {
   StepLog log;
   std::array<std::any, 4> sides;
 };
+
+Flume::~Flume() = default;
 
 void Flume::save_state() {
   if (!saved_) saved_ = std::make_unique<SavedState>();
