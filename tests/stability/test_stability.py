@@ -48,6 +48,12 @@ def all_finite(path):
     return bad
 
 
+def check_finite(path, name):
+    """No NaN or Inf in any dataset of the file (named as the check reads)."""
+    bad = all_finite(path)
+    check(not bad, 'no NaN or Inf in %s %s' % (name, bad))
+
+
 def refused(a, exe, case, name, sets, code, fragments, what):
     """Run a case that must stop: the exit code, every fragment of the message, finite files left."""
     out = os.path.join(a.out, name, exe + '.h5')
@@ -93,8 +99,7 @@ def stiff_contact(a):
     print(log)
     check(rc == 0, 'dem.dt_policy = "limit": the run completes (exit %d)' % rc)
     check('warning: dem.dt limited to' in log, 'the limited step is reported')
-    bad = all_finite(out)
-    check(not bad, 'no NaN or Inf in dem.h5 %s' % bad)
+    check_finite(out, 'dem.h5')
     with h5py.File(out, 'r') as f:
         ke = f['/diagnostics/kinetic_energy'][:]
         p = f['/caisson/position'][:]
@@ -121,8 +126,7 @@ def cfl_limit(a):
     out = os.path.join(a.out, 'adaptive', 'flume.h5')
     rc, log = run(a, 'flume', case, out)
     check(rc == 0, 'adaptive dt at cfl 0.5 runs through the impact and the run-up (exit %d)\n%s' % (rc, log))
-    bad = all_finite(out)
-    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    check_finite(out, 'flume.h5')
     with h5py.File(out, 'r') as f:
         co, vol = f['/diagnostics/max_courant'][:], f['/diagnostics/volume'][:]
         F = f['/fields/F'][:]
@@ -147,8 +151,7 @@ def sloshing_violent(a):
     out = os.path.join(a.out, 'sloshing', 'flume.h5')
     rc, log = run(a, 'flume', 'sloshing_violent.toml', out)
     check(rc == 0, 'runs to 3 s (exit %d)\n%s' % (rc, log))
-    bad = all_finite(out)
-    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    check_finite(out, 'flume.h5')
     with h5py.File(out, 'r') as f:
         vol = f['/diagnostics/volume'][:]
         dt = f['/diagnostics/dt'][:]
@@ -182,8 +185,7 @@ def caisson_displacement(a):
           'one warning naming the displacement and flume.caisson.max_displacement')
     at = log.split('warning: t = ')[-1].split(' s')[0] if 'warning: t = ' in log else 'nan'
     check(0.146 <= float(at) <= 0.16, 'warned when it passes 0.005 m (t = 0.146 s): at %s s' % at)
-    bad = all_finite(out)
-    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    check_finite(out, 'flume.h5')
     with h5py.File(out, 'r') as f:
         res = float(f['/diagnostics'].attrs['volume_budget_residual'])
         t_end = f['/fields/time'][-1]
@@ -202,8 +204,7 @@ def breaking_wave(a):
     out = os.path.join(a.out, 'breaking', 'flume.h5')
     rc, log = run(a, 'flume', 'breaking_wave.toml', out)
     check(rc == 0, 'runs to 4.5 s (exit %d)\n%s' % (rc, log))
-    bad = all_finite(out)
-    check(not bad, 'no NaN or Inf in flume.h5 %s' % bad)
+    check_finite(out, 'flume.h5')
     rho_g_H = 1000 * G * 0.15
     with h5py.File(out, 'r') as f:
         res = float(f['/diagnostics'].attrs['volume_budget_residual'])
