@@ -29,4 +29,5 @@ TEST(Layout, PaperCaseOutputsFollowTheLayout) {
   std::string check =
       "/usr/bin/python3 " + checker + " " + (run / "flume.h5").string() + " " + (run / "dem.h5").string();
   EXPECT_EQ(std::system(check.c_str()), 0) << check;
+  if (!::testing::Test::HasFailure()) fs::remove_all(run);  // kept for a look when a check failed
 }
