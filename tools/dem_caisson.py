@@ -4,6 +4,7 @@ on it), for any DEM run with a caisson (the rigid or the particle mound, prescri
 model wave, a --replay).
 
 usage: dem_caisson.py DEM.h5 [DEM2.h5 ...] --plot OUT.png [--label NAME ...] [--no-force]
+                      [--waves PERIOD [--table OUT.md]]
 
 Reads /caisson/time and /caisson/position (x, y, theta from the initial state) and
 /caisson/force (Fx, Fy, moment: every force on the caisson but its weight and the contacts):
@@ -14,6 +15,14 @@ Reads /caisson/time and /caisson/position (x, y, theta from the initial state) a
   force       Fx, Fy (N per dem.thickness)
 Several files are drawn over each other (one label each; default the run's title). Prints each
 file's end values and extremes.
+
+--waves PERIOD splits each run into waves (like the paper's Fig. 7 discussion) and prints a table
+per wave: a wave starts where Fx crosses zero upward (the push begins) and reaches a fifth of the
+run's largest Fx before it falls back (so a breaking impact's second peak starts no wave);
+starts closer than half a PERIOD to the one before are merged. Per wave k from t_k to t_k+1:
+  peak sliding      max x over [t_k, t_k+1] - x(t_k)
+  residual sliding  x(t_k+1) - x(t_k)
+The last wave ends a PERIOD after its start; an unfinished one is left out. --table writes the tables as Markdown.
 """
 import argparse
 import tomllib
@@ -31,14 +40,66 @@ def read(path):
     return t, pos, force, case.get('run', {}).get('title', path)
 
 
+def wave_starts(t, fx, period):
+    """Indices where a wave's push begins: Fx up-crossings of zero that reach a fifth of max Fx."""
+    thr = 0.2 * max(fx.max(), 1e-30)
+    up = np.nonzero((fx[:-1] <= 0) & (fx[1:] > 0))[0] + 1
+    down = np.nonzero((fx[:-1] > 0) & (fx[1:] <= 0))[0] + 1
+    starts = []
+    for i in up:
+        later = down[down > i]
+        j = later[0] if len(later) else len(fx)
+        if fx[i:j].max() < thr:
+            continue
+        if starts and t[i] - t[starts[-1]] < 0.5 * period:
+            continue
+        starts.append(i)
+    return starts
+
+
+def per_wave(t, pos, force, period):
+    """Rows (k, t_k, t_k+1, peak, residual) in metres, one a finished wave."""
+    s = wave_starts(t, force[:, 0], period)
+    if s and t[-1] >= t[s[-1]] + period:  # the last wave has had its period: it ends there
+        s.append(int(np.searchsorted(t, t[s[-1]] + period)))
+    rows = []
+    for k in range(len(s) - 1):
+        a, b = s[k], s[k + 1]
+        x0 = pos[a, 0]
+        rows.append((k + 1, t[a], t[b], pos[a:b + 1, 0].max() - x0, pos[b, 0] - x0))
+    return rows
+
+
+def wave_table(label, rows):
+    out = [f'**{label}**', '', '| wave | from (s) | to (s) | peak sliding (mm) | residual sliding (mm) |',
+           '|---|---|---|---|---|']
+    for k, t0, t1, peak, res in rows:
+        out.append(f'| {k} | {t0:.2f} | {t1:.2f} | {1e3 * peak:.2f} | {1e3 * res:.2f} |')
+    if rows:
+        out.append(f'| all | {rows[0][1]:.2f} | {rows[-1][2]:.2f} | largest {1e3 * max(r[3] for r in rows):.2f} | '
+                   f'sum {1e3 * sum(r[4] for r in rows):.2f} |')
+    return '\n'.join(out) + '\n'
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('files', nargs='+')
     ap.add_argument('--plot', help='write a PNG figure')
     ap.add_argument('--label', nargs='*', default=[])
     ap.add_argument('--no-force', action='store_true', help='leave out the force panel')
+    ap.add_argument('--waves', type=float, metavar='PERIOD', help='per-wave peak and residual sliding')
+    ap.add_argument('--table', help='with --waves: write the tables as Markdown')
     a = ap.parse_args()
     runs = [read(p) for p in a.files]
+    if a.waves:
+        tables = []
+        for k, (t, pos, force, title) in enumerate(runs):
+            label = a.label[k] if k < len(a.label) else title
+            tables.append(wave_table(label, per_wave(t, pos, force, a.waves)))
+        print('\n'.join(tables))
+        if a.table:
+            with open(a.table, 'w') as f:
+                f.write('\n'.join(tables))
     for p, (t, pos, force, title) in zip(a.files, runs):
         print(f'{p}: t = {t[-1]:.4g} s: sliding {1e3 * pos[-1, 0]:.3f} mm (largest {1e3 * pos[:, 0].max():.3f}, '
               f'smallest {1e3 * pos[:, 0].min():.3f}), settlement {-1e3 * pos[-1, 1]:.4f} mm (largest '
