@@ -76,6 +76,10 @@ void read_pairs(const cosim::Case& c, Scene& s, const std::vector<std::string>& 
 void read_single_discs(const cosim::Case& c, Scene& s);
 void read_single_superquadrics(const cosim::Case& c, Scene& s);
 
+/// The rigid-mound variant replaces the stones: a dem.particles.file of the particle mound (a
+/// `dem pack` file) is not read, and the caisson starts as the case draws it, on the crest.
+bool skips_particle_file(const cosim::Case& c) { return c.text("dem.mound.model") == "rigid"; }
+
 /// The free and fixed discs (not body members) of the last /particles snapshot of a dem.h5, with
 /// their materials (by name) and, when the file has them, /restart velocities and flags.
 /// Errors name the file; read_discs adds the key and the case line. Returns the scene's index of
@@ -216,7 +220,7 @@ bool hdf5_named_or_signed(const std::string& file) {
 
 /// The discs of the case; `from_file` gets a dem.h5's index (file -> scene) when it gives them.
 void read_discs(const cosim::Case& c, Scene& s, std::vector<long>& from_file) {
-  if (c.has("dem.particles")) {
+  if (c.has("dem.particles") && !skips_particle_file(c)) {
     const std::string file = c.path_of("dem.particles.file");
     if (hdf5_named_or_signed(file)) {
       try {
@@ -509,7 +513,14 @@ CaseScene scene_from_case(const cosim::Case& c) {
   out.initial_overlap_limit = c.real("dem.initial_overlap_limit");
 
   read_walls(c, s);
-  if (c.text("dem.mound.model") == "rigid") out.mound = read_rigid_mound(c, s);
+  if (c.text("dem.mound.model") == "rigid") {
+    out.mound = read_rigid_mound(c, s);
+    if (c.has("dem.particles"))
+      out.notes.push_back(
+          fmt::format("dem.mound.model = \"rigid\": the stones of dem.particles.file ({}) are not "
+                      "read; the caisson starts as drawn, on the rigid crest",
+                      c.text("dem.particles.file")));
+  }
   std::vector<long> from_file;  // a dem.h5's particles -> the scene's
   read_discs(c, s, from_file);
   std::size_t caisson_item = 0;

@@ -228,6 +228,7 @@ void take_caisson_motion(const cosim::Case& c, Config& cfg) {
 /// (empty when there is no such file), which must be the flume's centre of gravity.
 std::optional<std::array<double, 3>> take_settled_pose(const cosim::Case& c, Config& cfg) {
   if (!c.has("dem.particles")) return std::nullopt;
+  if (c.has("dem.mound") && c.text("dem.mound.model") == "rigid") return std::nullopt;  // the DEM reads no pack
   const std::string file = c.path_of("dem.particles.file");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) return std::nullopt;  // the DEM names what is missing

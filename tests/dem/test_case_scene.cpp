@@ -174,6 +174,25 @@ TEST(CaseScene, RigidMoundIsItsProfileAsWalls) {
   EXPECT_FALSE(load("").mound.has_value());
 }
 
+// The paper's case names its packed mound (dem.particles.file, 640 stones and the settled
+// caisson); its rigid-mound variant replaces the stones with the foundation, so it reads none of
+// them and starts the caisson as drawn (centre of gravity at the rectangle's centre, 35.0 / 0.6 m).
+TEST(CaseScene, RigidVariantOfThePaperCaseReadsNoStones) {
+  const std::string file = std::string(COSIM_SOURCE_DIR) + "/cases/takayama2004.toml";
+  const CaseScene packed = scene_from_case(cosim::load_case(file, {}));
+  EXPECT_EQ(packed.scene.restarted, 640u);  // the stones (the caisson comes from its [[dem.body]])
+  const CaseScene rigid = scene_from_case(cosim::load_case(file, {"dem.mound.model=rigid"}));
+  ASSERT_TRUE(rigid.mound.has_value());
+  EXPECT_EQ(rigid.scene.restarted, 0u);
+  ASSERT_GE(rigid.caisson, 0);
+  EXPECT_EQ(rigid.scene.particles.size(), 95u);  // the caisson's members only
+  EXPECT_NEAR(rigid.scene.bodies.x[std::size_t(rigid.caisson)], 35.0, 1e-12);
+  EXPECT_NEAR(rigid.scene.bodies.y[std::size_t(rigid.caisson)], 0.6, 1e-12);
+  bool noted = false;
+  for (const std::string& n : rigid.notes) noted |= n.find("are not read") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 TEST(CaseScene, InputErrorsNameTheKey) {
   expect_input_error("", {"dem.disc[0].material=granite"}, "dem.disc[0].material");
   expect_input_error("[[dem.pair]]\na = \"stone\"\nb = \"bed\"\nnormal = \"hertz\"\n", {}, "not built yet");
