@@ -50,10 +50,13 @@ class Aitken {
 /// over two windows (d_n >= kFactor^2 d_{n-2}: the parallel scheme's lag of two windows makes the
 /// changes grow in pairs, x2.5 then x1.05 measured), in `windows` windows in a row. The added-mass
 /// instability grows so from the first windows (x1.5 a window in parallel, x(M_a / m) in serial);
-/// a flow changes d smoothly. Changes below kFloor x |g| dt (round-off at rest) are not counted.
+/// a flow changes d smoothly. Changes below kFloor x |g| dt are not counted: a change of the
+/// caisson's acceleration below 0.1 % of g between windows harms nothing, and the packed mound's
+/// stones make that much (measured: 7e-7 to 7.6e-6 m/s a 2 ms window as the first waves came, the
+/// caisson sliding smoothly at 0.7 mm/s: a false alarm at 1e-6 |g| dt).
 class GrowthWatch {
  public:
-  static constexpr double kFactor = 1.3, kFloor = 1e-6;
+  static constexpr double kFactor = 1.3, kFloor = 1e-3;
   GrowthWatch(int windows, double L, double gravity) : windows_(windows), L_(L), g_(gravity) {}
   /// Feed the velocity at a window's end; returns the finding once the growth has lasted
   /// `windows` windows (nothing while it has not, or when the check is off: windows = 0).

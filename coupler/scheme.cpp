@@ -19,8 +19,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }  // namespace
 
 double window_size(double proposal, double max_window, double t0, double t_end) {
-  double dt = std::min({proposal > 0 ? proposal : max_window, max_window, t_end - t0});
-  if (t_end - (t0 + dt) < 1e-9 * std::max(1.0, t_end)) dt = t_end - t0;
+  const double left = t_end - t0;
+  double dt = std::min({proposal > 0 ? proposal : max_window, max_window, left});
+  if (left - dt < 1e-9 * std::max(1.0, t_end)) return left;
+  // Less than half a window would be left after this one: share the rest in two equal windows.
+  // A sliver window makes the caisson's velocity step (the DEM's, a window old) over a tiny dt: a
+  // spike of the panel pressures (measured: 217 N/m against 14 in a 0.17 ms last window).
+  if (left < 1.5 * dt) return 0.5 * left;
   return dt;
 }
 

@@ -26,7 +26,8 @@ namespace coupler {
 enum class Scheme { Parallel, Serial, Implicit };
 
 /// The next window's size from t0: min(the flume's proposal (max_window when it has none yet),
-/// max_window, what is left of the run), without leaving a sliver of a window at the end.
+/// max_window, what is left of the run), without leaving a sliver at the end: when less than half
+/// that window would be left after it, the rest is shared in two equal windows.
 double window_size(double proposal, double max_window, double t0, double t_end);
 
 struct WindowReport {

@@ -356,6 +356,12 @@ int read_body(const cosim::Case& b, Scene& s) {
   if (v.size() != 3) b.fail("velocity", "give [vx, vy, omega]");
   B.vx[id] = v[0], B.vy[id] = v[1], B.omega[id] = b.flag("lock_rotation") ? 0.0 : v[2];
   B.lock_rotation[id] = b.flag("lock_rotation");
+  if (b.text("motion") == "sine") {
+    if (!b.has("period")) b.fail("motion", "motion = \"sine\" needs its period (s)");
+    if (v[0] != 0 || v[1] != 0 || v[2] != 0)
+      b.fail("velocity", "a prescribed motion starts from rest (the sine's velocity at t = 0); leave velocity out");
+    B.prescribed[std::size_t(id)] = {b.real("u_max"), b.real("v_max"), b.real("period"), B.x[id], B.y[id], B.theta[id]};
+  }
   const auto& f = b.reals("force");
   if (f.size() != 3) b.fail("force", "give [Fx, Fy, M]");
   ForceHistory& h = B.forcing[id];
@@ -542,6 +548,10 @@ CaseScene scene_from_case(const cosim::Case& c) {
     try {
       const std::string file = c.path_of("dem.particles.file");
       moves = restore_bodies(file, s, from_file);
+      for (std::size_t k = 0; k < s.bodies.size(); ++k)  // a prescribed motion starts where the file put the body
+        if (s.bodies.prescribed[k].period > 0)
+          s.bodies.prescribed[k].x0 = s.bodies.x[k], s.bodies.prescribed[k].y0 = s.bodies.y[k],
+          s.bodies.prescribed[k].theta0 = s.bodies.theta[k];
       restore_springs(file, from_file, s);  // after read_walls: wall springs are matched by coordinates
     } catch (const cosim::InputError& e) {
       c.fail("dem.particles.file", e.what());

@@ -1,6 +1,7 @@
 #include "integrate.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace dem {
 
@@ -29,9 +30,35 @@ void integrate_discs(Particles& p, double dt) {
   }
 }
 
-void integrate_bodies(Particles& p, Bodies& b, double dt) {
+namespace {
+/// The members of body k where its pose puts them, moving with its rigid motion.
+void place_members(Particles& p, const Bodies& b, std::size_t k) {
+  const double c = std::cos(b.theta[k]), s = std::sin(b.theta[k]);
+  for (int m = b.first_member[k]; m < b.first_member[k] + b.member_count[k]; ++m) {
+    const double rx = c * b.member_dx[m] - s * b.member_dy[m], ry = s * b.member_dx[m] + c * b.member_dy[m];
+    p.x[m] = b.x[k] + rx, p.y[m] = b.y[k] + ry, p.theta[m] = b.theta[k] + b.member_dtheta[m];
+    p.vx[m] = b.vx[k] - b.omega[k] * ry, p.vy[m] = b.vy[k] + b.omega[k] * rx, p.omega[m] = b.omega[k];
+  }
+}
+
+/// Displacement of a prescribed sine motion at time t, per unit of its velocity amplitude.
+double sine_travel(double t, double period) {
+  const double w = 2 * std::numbers::pi / period;
+  return (1 - std::cos(w * t)) / w;
+}
+}  // namespace
+
+void integrate_bodies(Particles& p, Bodies& b, double dt, double t) {
   for (std::size_t k = 0; k < b.size(); ++k) {
     const int first = b.first_member[k], last = first + b.member_count[k];
+    if (k < b.prescribed.size() && b.prescribed[k].period > 0) {
+      const Bodies::Prescribed& m = b.prescribed[k];
+      const double s0 = sine_travel(t, m.period), s1 = sine_travel(t + dt, m.period);
+      b.vx[k] = m.u_max * (s1 - s0) / dt, b.vy[k] = m.v_max * (s1 - s0) / dt, b.omega[k] = 0;
+      b.x[k] = m.x0 + m.u_max * s1, b.y[k] = m.y0 + m.v_max * s1, b.theta[k] = m.theta0;
+      place_members(p, b, k);
+      continue;
+    }
     double Fx = b.fx[k], Fy = b.fy[k], T = b.torque[k];
     for (int m = first; m < last; ++m) {
       Fx += p.fx[m], Fy += p.fy[m];
@@ -44,12 +71,7 @@ void integrate_bodies(Particles& p, Bodies& b, double dt) {
     b.x[k] += dt * b.vx[k];
     b.y[k] += dt * b.vy[k];
     b.theta[k] += dt * b.omega[k];
-    const double c = std::cos(b.theta[k]), s = std::sin(b.theta[k]);
-    for (int m = first; m < last; ++m) {
-      const double rx = c * b.member_dx[m] - s * b.member_dy[m], ry = s * b.member_dx[m] + c * b.member_dy[m];
-      p.x[m] = b.x[k] + rx, p.y[m] = b.y[k] + ry, p.theta[m] = b.theta[k] + b.member_dtheta[m];
-      p.vx[m] = b.vx[k] - b.omega[k] * ry, p.vy[m] = b.vy[k] + b.omega[k] * rx, p.omega[m] = b.omega[k];
-    }
+    place_members(p, b, k);
   }
 }
 

@@ -6,6 +6,9 @@
 // the body is integrated as above with its real mass and inertia, and the members are placed
 // rigidly, x_k = X + R(Theta) d_k, v_k = V + Omega x (x_k - X): the same as the paper's member
 // correction (33)-(38) with mass weights.
+// A body with a prescribed sine motion is placed where the motion puts it at t + dt,
+//   X(t) = X0 + (u_max T / 2 pi) (1 - cos(2 pi t / T)),   V(t + dt/2) = (X(t + dt) - X(t)) / dt,
+// exact at whole steps whatever dt, its velocity the step's mean (as the central differences).
 // Units: SI. Stability: the integrator is stable for dt < 2/omega_max (REFERENCES 6.3;
 // stability.hpp gives the damped limit for each pair).
 #pragma once
@@ -14,6 +17,7 @@
 namespace dem {
 
 void integrate_discs(Particles& p, double dt);
-void integrate_bodies(Particles& p, Bodies& b, double dt);
+/// `t` the time at the step's start (a prescribed body's pose is exact at t + dt).
+void integrate_bodies(Particles& p, Bodies& b, double dt, double t);
 
 }  // namespace dem

@@ -83,6 +83,7 @@ int Scene::add_body(const std::string& n, const std::vector<double>& mx, const s
   B.vx.push_back(0), B.vy.push_back(0), B.omega.push_back(0);
   B.fx.push_back(0), B.fy.push_back(0), B.torque.push_back(0);
   B.mass.push_back(mass), B.inertia.push_back(inertia), B.lock_rotation.push_back(0);
+  B.prescribed.emplace_back();
   B.forcing.emplace_back();
   B.ext_fx.push_back(0), B.ext_fy.push_back(0), B.ext_m.push_back(0);
   B.name.push_back(n);

@@ -95,6 +95,13 @@ struct Bodies {
   std::vector<double> fx, fy, torque;              // N, N m about the CoG: summed from members
   std::vector<double> mass, inertia;               // kg, kg m^2 (of the real body, per thickness)
   std::vector<std::uint8_t> lock_rotation;
+  // A prescribed motion (motion = "sine"): the velocity (u_max, v_max) sin(2 pi t / period) from
+  // the pose at t = 0 (x0, y0, theta0), no rotation; forces are computed (and recorded) but move
+  // nothing. period 0: free (integrated from its forces).
+  struct Prescribed {
+    double u_max = 0, v_max = 0, period = 0, x0 = 0, y0 = 0, theta0 = 0;
+  };
+  std::vector<Prescribed> prescribed;
   std::vector<ForceHistory> forcing;          // external force (fluid or prescribed)
   std::vector<double> ext_fx, ext_fy, ext_m;  // the external force of the last step (output)
   // Added mass of a coupled body (kg, kg, kg m^2 per thickness; empty or 0: none): inertia only,

@@ -72,6 +72,11 @@ void declare_body_keys(Schema& s) {
   s.reals("dem.body[].velocity", std::vector<double>{0, 0, 0}, "m/s, rad/s", Range::any(),
           "Initial velocity [vx, vy, omega].");
   s.boolean("dem.body[].lock_rotation", false, "Keep the body from turning.");
+  s.option("dem.body[].motion", "free", {"free", "sine"},
+           "free: moved by its forces; sine: a prescribed velocity (u_max, v_max) sin(2 pi t / period) from its "
+           "initial pose, no rotation (forces computed and recorded, moving nothing: a wave paddle, a forced "
+           "caisson).");
+  s.sine_motion("dem.body[].");
   s.reals("dem.body[].force", std::vector<double>{0, 0, 0}, "N, N, N m", Range::any(),
           "Constant external force [Fx, Fy, M] per thickness, M about the centre of gravity, counter-clockwise +.");
   s.table("dem.body[].force_history", 4, "s, N, N, N m", Range::any(),

@@ -67,7 +67,7 @@ void Simulation::external_forces() {
 
 void Simulation::integrate() {
   integrate_discs(scene_.particles, scene_.settings.dt);
-  integrate_bodies(scene_.particles, scene_.bodies, scene_.settings.dt);
+  integrate_bodies(scene_.particles, scene_.bodies, scene_.settings.dt, t_);
 }
 
 namespace {

@@ -135,7 +135,8 @@ struct Flume::SavedState {
   double t = 0, dt_prev = 0, next_stop = 0;
   bool first = true;
   double inflow_total = 0, source_total = 0, divergence_total = 0, overtopping_total = 0;
-  std::array<double, 3> caisson_vel{}, caisson_acc{};
+  std::array<double, 3> caisson_vel{}, caisson_acc{}, wall_vel{};
+  double caisson_t0 = 0;
   std::vector<int> src_cell;  // the last step's sources: the next step's VOF adds their water
   std::vector<double> src_rate;
   StepLog log;
@@ -151,7 +152,7 @@ void Flume::save_state() {
   s.t = t_, s.dt_prev = dt_prev_, s.next_stop = next_stop_, s.first = first_;
   s.inflow_total = inflow_total_, s.source_total = source_total_, s.divergence_total = divergence_total_;
   s.overtopping_total = overtopping_total_;
-  s.caisson_vel = caisson_vel_, s.caisson_acc = caisson_acc_;
+  s.caisson_vel = caisson_vel_, s.caisson_acc = caisson_acc_, s.caisson_t0 = caisson_t0_, s.wall_vel = wall_vel_;
   s.src_cell = src_cell_, s.src_rate = src_rate_;
   s.log = log_;
   for (int k = 0; k < 4; ++k) s.sides[k] = sides_[k]->save();
@@ -164,7 +165,7 @@ void Flume::restore_state() {
   t_ = s.t, dt_prev_ = s.dt_prev, next_stop_ = s.next_stop, first_ = s.first;
   inflow_total_ = s.inflow_total, source_total_ = s.source_total, divergence_total_ = s.divergence_total;
   overtopping_total_ = s.overtopping_total;
-  caisson_vel_ = s.caisson_vel, caisson_acc_ = s.caisson_acc;
+  caisson_vel_ = s.caisson_vel, caisson_acc_ = s.caisson_acc, caisson_t0_ = s.caisson_t0, wall_vel_ = s.wall_vel;
   src_cell_ = s.src_cell, src_rate_ = s.src_rate;
   log_ = s.log;
   for (int k = 0; k < 4; ++k) sides_[k]->restore(s.sides[k]);
@@ -321,8 +322,11 @@ void Flume::update_sources(double t_next) {
   src_rate_.clear();
   if (wave_source_) wave_source_->add(t_next, src_cell_, src_rate_);
   if (!caisson_ || cfg_.caisson.motion == "fixed") return;
-  if (cfg_.caisson.motion != "coupled") caisson_vel_ = caisson_->velocity(t_next);
-  caisson_->normal_velocity(caisson_vel_, panel_wn_);
+  if (cfg_.caisson.motion == "coupled")
+    for (int i = 0; i < 3; ++i) wall_vel_[i] = caisson_vel_[i] + caisson_acc_[i] * (t_next - caisson_t0_);
+  else
+    wall_vel_ = caisson_->velocity(t_next);
+  caisson_->normal_velocity(wall_vel_, panel_wn_);
   const auto& panels = caisson_->panels();
   for (std::size_t k = 0; k < panels.size(); ++k) {
     src_cell_.push_back(panels[k].cell);

@@ -78,12 +78,18 @@ class Flume {
   const Caisson* caisson() const { return caisson_.get(); }
   /// Pressure on the caisson's panels now (Pa, gauge), and their force (Fx, Fy, M about the CoG).
   void panel_pressures(std::vector<double>& out) const;
-  /// The caisson's rigid motion (u, v, omega about its CoG) and its acceleration, for a caisson
-  /// moved from outside (coupled); a prescribed one moves by its own keys.
+  /// The caisson's rigid motion (u, v, omega about its CoG) now and its acceleration from now on,
+  /// for a caisson moved from outside (coupled; a prescribed one moves by its own keys): its walls
+  /// move at velocity + acceleration (t - now) at the end of each step, so the wall velocity is
+  /// continuous across coupling windows of any size (held constant instead, its step at a window's
+  /// start acted over the first flume step: a pressure spike where the window shrank).
   void set_caisson_motion(const std::array<double, 3>& velocity, const std::array<double, 3>& acceleration) {
     caisson_vel_ = velocity;
     caisson_acc_ = acceleration;
+    caisson_t0_ = t_;
   }
+  /// The caisson walls' rigid motion (u, v, omega) in the last step (at its end).
+  const std::array<double, 3>& wall_velocity() const { return wall_vel_; }
   /// Save / restore the whole evolving state: fields, time, the dt history and first-step flag,
   /// the budget totals, the sides' own state (absorption filters, a paddle's velocity), the
   /// caisson's motion, the last step's volume sources and its log. A coupling window that the
@@ -167,6 +173,8 @@ class Flume {
   std::unique_ptr<Caisson> caisson_;
   std::unique_ptr<class WaveSource> wave_source_;
   std::array<double, 3> caisson_vel_{0, 0, 0}, caisson_acc_{0, 0, 0};
+  double caisson_t0_ = 0;                    // when the coupled motion was set
+  std::array<double, 3> wall_vel_{0, 0, 0};  // the walls' rigid motion in the last step
   // Volume sources of this step (m^2/s into the cell; the net-flux mechanism): b += rate / dt in
   // the pressure equation, and the VOF's dilation term adds their water.
   std::vector<int> src_cell_;

@@ -274,7 +274,6 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
     log(fmt::format("coupled through {}: {} panels, {}", segment, rows.size() / 5,
                     settings.mode == 0 ? "the caisson moves with the DEM" : "the caisson held still (one-way)"));
     p_got = p_now;
-    std::array<double, 3> vel{0, 0, 0};
     std::vector<double> wn;
     // The small-displacement check (as for a prescribed motion): the DEM's caisson against the
     // smallest cell beside it, which the flume's caisson keeps.
@@ -297,8 +296,11 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
       }
       if (settings.mode == 0) {
         const auto k = ep.caisson_in();
-        vel = {k[3], k[4], k[5]};
-        fl.set_caisson_motion(vel, {k[6], k[7], k[8]});
+        // explicit: the DEM's velocity at this window's start, carried on by its last mean acceleration;
+        // implicit: the guess is the velocity at the window's end, reached from the accepted one at its
+        // start by the window's mean acceleration, so the walls start from that one
+        const double ramp = implicit ? w->t1 - w->t0 : 0.0;
+        fl.set_caisson_motion({k[3] - ramp * k[6], k[4] - ramp * k[7], k[5] - ramp * k[8]}, {k[6], k[7], k[8]});
         // from the drawn pose: a pack's settled offset (CaissonSpec::settled) and the run's displacement
         const double moved = std::hypot(spec.settled[0] + k[0], spec.settled[1] + k[1]);
         const double limit = spec.max_displacement * cell_min;
@@ -322,8 +324,8 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
       std::copy(p_now.begin(), p_now.end(), ep.pressure_out().begin());
       output.interface_row(w->t1, settings.scheme != 0 ? p_now : p_got, fl);
       p_got = p_now;
-      // the fluid's work rate on the caisson: -sum p (w . n) L with the walls' motion of the window
-      fl.caisson()->normal_velocity(vel, wn);
+      // the fluid's work rate on the caisson: -sum p (w . n) L with the walls' motion at the window's end
+      fl.caisson()->normal_velocity(fl.wall_velocity(), wn);
       double power = 0;
       for (std::size_t i = 0; i < wn.size(); ++i) power -= p_now[i] * wn[i] * fl.caisson()->panels()[i].length;
       // the stable step for the next window (a scan of the grid: the flume's work, timed with its window)

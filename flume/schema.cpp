@@ -181,9 +181,7 @@ void declare_flume_keys(Schema& s) {
            "How the walls move: fixed; sine: u = u_max sin(2 pi t / period), v = v_max sin(2 pi t / period) (the "
            "paper's forced oscillation); series: the t,u,v,omega file; coupled: the DEM's caisson through the "
            "coupler. A moving wall puts its normal velocity into the fluid as a volume source (it radiates waves).");
-  s.real("flume.caisson.u_max", 0.0, "m/s", Range::any(), "sine: amplitude of the horizontal velocity.");
-  s.real("flume.caisson.v_max", 0.0, "m/s", Range::any(), "sine: amplitude of the vertical velocity.");
-  s.real("flume.caisson.period", std::nullopt, "s", Range::positive(), "sine: period of the motion.").optional();
+  s.sine_motion("flume.caisson.");
   s.text("flume.caisson.file", std::nullopt,
          "series: a text file of rows `t,u,v,omega` (s, m/s, m/s, rad/s; omega about the centre of gravity), t "
          "ascending, '#' comments and one header line allowed (relative to the case file); linear in time, held "

@@ -253,6 +253,12 @@ std::string Range::describe() const {
 
 // ---- Schema ----------------------------------------------------------------------------------
 
+void Schema::sine_motion(const std::string& prefix) {
+  real(prefix + "u_max", 0.0, "m/s", Range::any(), "sine: amplitude of the horizontal velocity.");
+  real(prefix + "v_max", 0.0, "m/s", Range::any(), "sine: amplitude of the vertical velocity.");
+  real(prefix + "period", std::nullopt, "s", Range::positive(), "sine: period of the motion.").optional();
+}
+
 void Schema::section(std::string path, std::string doc, bool optional) {
   sections_.push_back({std::move(path), optional, std::move(doc)});
 }

@@ -92,6 +92,11 @@ class Schema {
                 std::string doc);
   KeyDef& table(std::string path, std::size_t row_length, std::string unit, Range range, std::string doc);
 
+  /// The keys of a prescribed sine motion, `prefix` + u_max, v_max (m/s, default 0) and period (s,
+  /// optional): u = u_max sin(2 pi t / period), v = v_max sin(2 pi t / period). The flume's caisson
+  /// and a DEM body declare them alike.
+  void sine_motion(const std::string& prefix);
+
   const KeyDef* find_key(const std::string& path) const;
   const SectionDef* find_section(const std::string& path) const;
   const std::vector<KeyDef>& keys() const { return keys_; }

@@ -16,6 +16,13 @@ add_test(NAME test_coupled_implicit COMMAND test_coupled_run WORKING_DIRECTORY $
 set_tests_properties(test_coupled_implicit PROPERTIES LABELS quick TIMEOUT 600
                      ENVIRONMENT "GTEST_FILTER=Implicit.*:Explicit.*")
 
+# The paper's forced oscillation prescribed by the DEM through the coupler, against the flume alone.
+cosim_add_test(NAME test_coupled_forced_oscillation SOURCES test_forced_oscillation_coupled.cpp LIBS cosim_shared
+               LABELS quick TIMEOUT 600)
+target_include_directories(test_coupled_forced_oscillation PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
+target_compile_definitions(test_coupled_forced_oscillation PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_coupled_forced_oscillation coupler flume dem)
+
 # The bare shared-memory round trip, beside `coupler bench` (tests/coupler/bench_exchange.sh).
 add_executable(bench_shm_floor bench_shm_floor.cpp)
 target_link_libraries(bench_shm_floor PRIVATE cosim_flags)

@@ -250,3 +250,26 @@ TEST(Transport, SegmentsOfKilledRunsAreRemoved) {
   struct stat st {};
   EXPECT_NE(stat(("/dev/shm/" + name).c_str(), &st), 0);
 }
+
+// Windows tile the run to its end exactly and none is a sliver: at most max_window, and at least
+// half of it (the flume's proposal permitting) up to the last, so the caisson's velocity never
+// steps over a tiny dt (a 0.17 ms last window after 1 ms ones spiked the panel force 15-fold).
+TEST(Transport, WindowsTileTheRunWithoutASliver) {
+  for (const double t_end : {3.0, 3.00017, 3.0009, 0.0004, 1.0 + 1e-12}) {
+    double t = 0;
+    std::vector<double> w;
+    while (t < t_end) {
+      const double dt = window_size(0.002, 0.001, t, t_end);
+      ASSERT_GT(dt, 0);
+      w.push_back(dt);
+      t += dt;
+    }
+    EXPECT_NEAR(t, t_end, 1e-12 * t_end);
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      EXPECT_LE(w[k], 0.001 + 1e-9 * t_end);  // a remainder below 1e-9 of the run joins the last window
+      if (t_end > 0.001) {
+        EXPECT_GE(w[k], 0.0005 - 1e-12) << "window " << k << " of the run to " << t_end;
+      }
+    }
+  }
+}

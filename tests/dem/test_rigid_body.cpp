@@ -188,5 +188,33 @@ TEST(RestingContact, ConvexCornerOfAWallGivesOneContact) {
   EXPECT_NEAR(0.5 * d - sim.particles().y[0], m * 9.81 / stiff.k_n, 1e-11 * m * 9.81 / stiff.k_n);
 }
 
+// A body with a prescribed sine motion (dem.body[].motion = "sine", the forced caisson of the
+// paper's 3.2 in a coupled run): its centre is at X0 + (u_max T / 2 pi)(1 - cos(2 pi t / T)) at
+// every whole step, whatever dt, its velocity the step's mean, no rotation, and a disc it strikes
+// does not slow it (forces move nothing). Exact up to round-off: bounds 1e-12 m, 1e-9 m/s.
+TEST(RigidBody, PrescribedSineMotionIsExactAndPushesWhatItMeets) {
+  Scene s = clump_scene(0, 0);
+  const int b =
+      add_rectangle_body(s, "caisson", 0.0, 0.0, 0.4, 0.4, 0.02, 0, 280.0, 0.2, 0.2, 280.0 * (0.16 + 0.16) / 12);
+  s.bodies.prescribed[std::size_t(b)] = {0.15, 0.0, 2.0, 0.2, 0.2, 0.0};
+  s.add_disc(0.42, 0.2, 0.03, 0);  // a stone just beside the front face: struck at once
+  const double dt = s.settings.dt;
+  Simulation sim(std::move(s));
+  const Bodies& B = sim.bodies();
+  const double w = 2 * std::numbers::pi / 2.0;
+  double worst_x = 0, worst_v = 0;
+  for (int k = 1; k <= 50000; ++k) {  // 1 s: half a period, the caisson travels 0.0955 m
+    sim.advance(1);
+    const double t = k * dt, x = 0.2 + 0.15 / w * (1 - std::cos(w * t));
+    const double v = 0.15 / w * (std::cos(w * (t - dt)) - std::cos(w * t)) / dt;
+    worst_x = std::max(worst_x, std::abs(B.x[0] - x)), worst_v = std::max(worst_v, std::abs(B.vx[0] - v));
+    ASSERT_EQ(B.y[0], 0.2);
+    ASSERT_EQ(B.theta[0], 0.0);
+  }
+  EXPECT_LT(worst_x, 1e-12);
+  EXPECT_LT(worst_v, 1e-9);
+  EXPECT_GT(sim.particles().x[sim.particles().size() - 1], 0.42 + 0.09);  // the stone was pushed ahead
+}
+
 }  // namespace
 }  // namespace dem
