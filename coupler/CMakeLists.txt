@@ -7,7 +7,7 @@ add_library(coupler_transport STATIC segment.cpp endpoint.cpp scheme.cpp relaxat
 target_include_directories(coupler_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coupler_transport PUBLIC cosim_shared Boost::headers Threads::Threads rt cosim_flags)
 
-add_library(coupler_core STATIC supervisor.cpp run.cpp bench.cpp)
+add_library(coupler_core STATIC supervisor.cpp run.cpp bench.cpp added_mass.cpp)
 target_include_directories(coupler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coupler_core PUBLIC coupler_transport cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
 

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <optional>
 
+#include "added_mass.hpp"
 #include "case_settings.hpp"
 #include "cosim/case.hpp"
 #include "cosim/errors.hpp"
@@ -184,6 +185,8 @@ int run_case(const cosim::RunOptions& o) {
   iteration.gravity = c.has("flume.gravity") ? c.real("flume.gravity") : 9.81;
   coord.set_iteration(iteration);
   const std::vector<double>& added = c.reals("coupling.added_mass");
+  if (const auto am = estimate_added_mass(c); am && c.text("coupling.mode") == "two-way")
+    log(describe(*am, c.text("coupling.scheme"), added[0]));
   // implicit: passes over all windows, the most in one, windows accepted unconverged
   long passes = 0, most_passes = 0, unconverged = 0;
   std::optional<std::string> unstable;
