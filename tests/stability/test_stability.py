@@ -3,7 +3,8 @@
 the executables as a user runs them, its files read back with h5py.
 
 usage: test_stability.py NAME --bin build/bin --out DIR        NAME: stiff_contact, cfl_limit,
-                                    sloshing_violent, caisson_displacement, breaking_wave
+                                    sloshing_violent, caisson_displacement, breaking_wave,
+                                    light_caisson
 Every test asserts what the case's header promises: the expected message and exit status, no NaN
 in any written field or series, conserved water volume, bounded mechanical energy. Exit 0 when
 every check passed, 1 otherwise (each failed check printed).
@@ -236,8 +237,104 @@ def breaking_wave(a):
           % (p.max() / rho_g_H))
 
 
+def coupled(a, name, *sets):
+    """`coupler run` of light_caisson.toml into OUT/NAME/ (not quiet: the start-up lines are checked)."""
+    out = os.path.join(a.out, name)
+    cmd = [os.path.join(a.bin, 'coupler'), 'run', os.path.join(CASES, 'light_caisson.toml'), '--out', out]
+    for s in sets:
+        cmd += ['--set', s]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    return r.returncode, r.stdout + r.stderr, out
+
+
+def light_caisson(a):
+    """A caisson of 50 kg/m (held down), its horizontal added mass about twice its mass: explicit
+    coupling stopped naming implicit, implicit stable to the end."""
+    # REFERENCES.md 4.2: M_a = 28 zeta(3) / pi^3 rho h'^2 = 1.0855 rho h'^2, h' = 0.4 - 0.1 m
+    ratio = 1.0855 * 1000 * 0.3 ** 2 / 50
+    rc, log, out = coupled(a, 'explicit', 'coupling.scheme=parallel', 'coupling.max_window=0.001')
+    print(log)
+    check(rc == 1, 'explicit (parallel, no added mass, 1 ms windows) is stopped: exit 1 (got %d)' % rc)
+    check("M_a = 1.0855 rho h'^2 = 97.7 kg/m" in log and 'M_a / m = %.3g' % ratio in log,
+          'the coupler logs the added mass at start-up: M_a / m = %.3g' % ratio)
+    for f in ('the coupling is unstable', 'parallel scheme', 'use coupling.scheme = "implicit"'):
+        check(f in log, 'the message says: %s' % f)
+    for f in ('flume.h5', 'dem.h5', 'coupling.h5'):
+        if os.path.exists(os.path.join(out, f)):
+            check_finite(os.path.join(out, f), 'the stopped run\'s ' + f)
+    with h5py.File(os.path.join(out, 'coupling.h5'), 'r') as f:
+        t_stop = f['/windows/time'][-1]
+    check(t_stop < 0.01, 'stopped early, at t = %.4g s (bound 0.01 s of the 3.5 s)' % t_stop)
+
+    # The horizontal estimate at work: with the small case's vertical and rotational added mass
+    # (coupling.added_mass = [0, 1000, 5], which hold the 280 kg caisson) the light caisson still
+    # runs away sideways; the lagged added mass m_a is stable above (M_a - m) / 2 (README, the
+    # coupler: stability), 23.8 kg/m by the estimate: 1.5 x that, 35.7 kg/m, holds it (measured
+    # on 1 s: 0 and 15 kg/m run away, 20, 28 and 40 settle: the flume's M_a is 80-90 kg/m).
+    explicit = ['coupling.scheme=parallel', 'coupling.max_window=0.001', 'run.end_time=0.5']
+    rc, log, out = coupled(a, 'sideways', 'coupling.added_mass=[0.0, 1000.0, 5.0]', *explicit)
+    check(rc == 1 and 'the coupling is unstable' in log, 'with added mass [0, 1000, 5] the run is stopped (exit %d)'
+          % rc)
+    with h5py.File(os.path.join(out, 'dem.h5'), 'r') as f:
+        vel = f['/caisson/velocity'][:]
+    vx, vy = np.abs(vel[-50:, 0]).max(), np.abs(vel[-50:, 1]).max()
+    check(vx > 2 * vy, 'it runs away sideways: |u| %.3g m/s against |v| %.3g m/s at the stop' % (vx, vy))
+    m_a = 1.5 * (1.0855 * 1000 * 0.3 ** 2 - 50) / 2
+    rc, log, out = coupled(a, 'held', 'coupling.added_mass=[%.4g, 1000.0, 5.0]' % m_a, *explicit)
+    check(rc == 0, 'with added mass [%.3g, 1000, 5] the explicit run goes to 0.5 s (exit %d)' % (m_a, rc))
+    with h5py.File(os.path.join(out, 'dem.h5'), 'r') as f:
+        vel = f['/caisson/velocity'][:]
+    check(np.abs(vel[:, 0]).max() < 1e-6, 'and stays still sideways: |u| at most %.3g m/s (bound 1e-6)'
+          % np.abs(vel[:, 0]).max())
+
+    rc, log, out = coupled(a, 'implicit')
+    check(rc == 0, 'implicit runs to the end, 3.5 s (exit %d)%s' % (rc, '' if rc == 0 else '\n' + log))
+    check('the implicit scheme is not limited by it' in log, 'its start-up line says implicit is not limited')
+    for f in ('flume.h5', 'dem.h5', 'coupling.h5'):
+        check_finite(os.path.join(out, f), f)
+    with h5py.File(os.path.join(out, 'flume.h5'), 'r') as f:
+        res = float(f['/diagnostics'].attrs['volume_budget_residual'])
+    check(abs(res) < 1e-10, 'water budget closed: residual %.2e of the volume (the moving walls are sources; '
+          'bound 1e-10)' % res)
+    with h5py.File(os.path.join(out, 'coupling.h5'), 'r') as f:
+        w = f['/windows']
+        t, dt, resid, it = w['time'][:], w['dt'][:], w['residual'][:], w['iterations'][:]
+        unconverged = int(w.attrs['unconverged_windows'])
+    tol = 1e-3 * G * dt  # coupling.tolerance (default 1e-3) x |g| x window
+    check(abs(t[-1] - 3.5) < 1e-9, 'the windows reach 3.5 s (%.6g)' % t[-1])
+    check(unconverged == 0 and np.all(resid <= tol), 'every window converged: %d unconverged, largest residual '
+          '%.3g of its bound; %.2f passes a window, at most %d' % (unconverged, (resid / tol).max(), it.mean(),
+                                                                   it.max()))
+    with h5py.File(os.path.join(out, 'dem.h5'), 'r') as f:
+        tc, pos, vel = f['/caisson/time'][:], f['/caisson/position'][:], f['/caisson/velocity'][:]
+    m, inertia = 50.0, 50.0 * (0.4 ** 2 + 0.4 ** 2) / 12
+    ke = 0.5 * m * (vel[:, 0] ** 2 + vel[:, 1] ** 2) + 0.5 * inertia * vel[:, 2] ** 2
+    # Bounds. Settling (to 1 s): the net load F = 1570 N/m (below) on its springs sinks the caisson
+    # by d = 0.648 mm; an undamped spring would turn at most F d / 2 = 0.51 J/m into motion, the
+    # water takes most of it (measured 0.020 J/m at 0.02 s): bound F d / 2. In the waves (1 s on):
+    # the caisson held in its springs moves at a few mm/s at most, against the incident wave's
+    # energy over its width rho g H^2 / 8 B = 1000 9.81 0.08^2 / 8 0.4 = 3.1 J/m (linear theory):
+    # measured 3.0e-5 J/m, bound 1e-4 of the wave's, 3.1e-4 J/m. A runaway grows without bound.
+    settle, waves = tc <= 1.0, tc > 1.0
+    f_net, d_static = (280 - 50) * G + 50 * G - 1177.2, 0.648e-3
+    k = int(np.argmax(np.where(settle, ke, 0)))
+    check(ke[k] < f_net * d_static / 2, 'settling: kinetic energy at most %.3g J/m at t = %.3g s (bound F d / 2 = '
+          '%.3g J/m)' % (ke[k], tc[k], f_net * d_static / 2))
+    e_wave = 1000 * G * 0.08 ** 2 / 8 * 0.4
+    k = int(np.argmax(np.where(waves, ke, 0)))
+    check(ke[k] < 1e-4 * e_wave, 'in the waves: kinetic energy at most %.3g J/m at t = %.3g s (bound %.3g J/m, 1e-4 '
+          'of the wave energy over its width)' % (ke[k], tc[k], 1e-4 * e_wave))
+    # The same net load on the same springs as the 280 kg caisson of coupled_caisson.toml (weight
+    # plus the restraint 280 g = 2746.8 N/m, the buoyancy 1177 N/m): it settles as that caisson
+    # did, -0.648 mm at 1 s (README, the coupler: stability, implicit); bound 5 %.
+    y1 = float(np.interp(1.0, tc, pos[:, 1]))
+    check(abs(y1 + 0.648e-3) < 0.05 * 0.648e-3, 'settles as the 280 kg caisson: y = %.4g mm at 1 s (-0.648, bound '
+          '5 %%)' % (1e3 * y1))
+
+
 TESTS = {'stiff_contact': stiff_contact, 'cfl_limit': cfl_limit, 'sloshing_violent': sloshing_violent,
-         'caisson_displacement': caisson_displacement, 'breaking_wave': breaking_wave}
+         'caisson_displacement': caisson_displacement, 'breaking_wave': breaking_wave,
+         'light_caisson': light_caisson}
 
 
 def main():
