@@ -316,6 +316,21 @@ void Flume::advect_vof(double dt) {
 // a later internal wave source adds its cells here).
 std::string Flume::wave_source_text() const { return wave_source_ ? wave_source_->describe() : std::string(); }
 
+std::string Flume::constructed_text() const {
+  std::string terms;
+  for (const auto& t : terms_) terms += fmt::format("{}{}", terms.empty() ? "" : ", ", t->name());
+  std::string porous = "none";
+  if (porous_) {
+    porous = fmt::format("{} zone{} (", cfg_.porous.size(), cfg_.porous.size() == 1 ? "" : "s");
+    for (std::size_t k = 0; k < cfg_.porous.size(); ++k) porous += (k ? ", " : "") + cfg_.porous[k].law;
+    porous += ")";
+  }
+  const std::string caisson =
+      caisson_ ? fmt::format("{} panels, motion {}", caisson_->panels().size(), cfg_.caisson.motion) : "none";
+  return fmt::format("constructed: momentum terms {}; porous model: {}; caisson: {}; internal wave source: {}", terms,
+                     porous, caisson, wave_source_ ? "yes" : "none");
+}
+
 void Flume::update_sources(double t_next) {
   src_cell_.clear();
   src_rate_.clear();

@@ -74,6 +74,10 @@ class Flume {
   const Porous* porous() const { return porous_.get(); }
   /// The internal wave source's start-up line; empty without one.
   std::string wave_source_text() const;
+  /// The start-up line of what this case constructed: the momentum terms in their order, the
+  /// porous model, the caisson and the internal wave source, each named only when built ("none"
+  /// otherwise: a case without porous zones builds no porous model and runs no porous code).
+  std::string constructed_text() const;
   /// The caisson; nullptr when the case has none.
   const Caisson* caisson() const { return caisson_.get(); }
   /// Pressure on the caisson's panels now (Pa, gauge), and their force (Fx, Fy, M about the CoG).

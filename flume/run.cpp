@@ -421,6 +421,7 @@ int run_case(const cosim::RunOptions& o) {
   for (int k = 0; k < 4; ++k)
     if (fl.side(Side(k)).has_net_flux()) log(fl.side(Side(k)).describe());
   if (!fl.wave_source_text().empty()) log(fl.wave_source_text());
+  log(fl.constructed_text());
 
   std::vector<double> probe_x;
   for (std::size_t k = 0; k < c.count("flume.probe"); ++k) probe_x.push_back(c.item("flume.probe", k).real("x"));
