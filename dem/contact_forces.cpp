@@ -143,6 +143,15 @@ constexpr ListKernel kKernels[kShapeKinds][kShapeKinds] = {
     /* Superquadric */ {sq_disc, sq_sq, sq_segment},
     /* Segment      */ {nullptr, nullptr, nullptr},  // walls never touch walls
 };
+constexpr const char* kKernelNames[kShapeKinds][kShapeKinds] = {
+    {"disc-disc", nullptr, "disc-wall"},
+    {"superquadric-disc", "superquadric-superquadric", "superquadric-wall"},
+    {nullptr, nullptr, nullptr},
+};
+
+/// The rows of the kernel table a scene runs: a disc-only scene the disc row only (no
+/// superquadric code, DESIGN.md section 3).
+int shape_rows(const Particles& p) { return p.shapes.empty() ? 1 : kShapeKinds; }
 
 }  // namespace
 
@@ -154,13 +163,23 @@ void ThreadForces::resize(int threads, std::size_t n) {
 ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws, NeighborList& nl,
                             double dt, ThreadForces& scratch, int threads) {
   Context c{p, walls, laws, nl, dt, scratch, threads, {}};
-  // A disc-only scene runs the disc row only (no superquadric code, DESIGN.md section 3).
-  const int kinds = p.shapes.empty() ? 1 : kShapeKinds;
+  const int kinds = shape_rows(p);
   if (kinds > 1) superquadric_orientations(c);
   for (int a = 0; a < kinds; ++a)
     for (int b = 0; b < kShapeKinds; ++b)
       if (kKernels[a][b]) kKernels[a][b](c);
   return c.stats;
+}
+
+std::string contact_kernels_text(const Particles& p) {
+  const int kinds = shape_rows(p);
+  std::string names;
+  for (int a = 0; a < kinds; ++a)
+    for (int b = 0; b < kShapeKinds; ++b)
+      if (kKernels[a][b]) names += (names.empty() ? "" : ", ") + std::string(kKernelNames[a][b]);
+  const std::string sq =
+      kinds > 1 ? std::to_string(p.shapes.size()) + " superquadrics, their angle caches" : std::string("none");
+  return "contact kernels: " + names + "; superquadric code: " + sq;
 }
 
 }  // namespace dem

@@ -6,6 +6,8 @@
 // Shape pairs go through a [ShapeKind][ShapeKind] table of list kernels, one indirect call per
 // list, never per contact; superquadric pairs get their slot in a later issue.
 #pragma once
+#include <string>
+
 #include "model.hpp"
 #include "neighbor_list.hpp"
 
@@ -27,6 +29,11 @@ struct ThreadForces {
   std::vector<double> sq_theta_ref, sq_cos_ref, sq_sin_ref;  // the last angles they were exact at
   void resize(int threads, std::size_t n);
 };
+
+/// The start-up line of the contact kernels this scene's contact loop runs, by pair kind, and
+/// whether any superquadric code runs: "superquadric code: none" for a disc-only scene, which
+/// builds no superquadric list, angle cache or search.
+std::string contact_kernels_text(const Particles& p);
 
 /// Add the contact forces of this step to p.fx, p.fy, p.torque (which hold the external forces).
 /// The tangential spring histories in `nl` advance by one step of length dt. With threads > 1

@@ -43,6 +43,7 @@ double check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
       std::count_if(s.particles.flags.begin(), s.particles.flags.end(), [](std::uint8_t f) { return f & kFixed; }),
       std::count_if(s.particles.body.begin(), s.particles.body.end(), [](int b) { return b >= 0; }), s.bodies.size(),
       s.walls.size(), s.materials.size(), s.settings.thickness));
+  log(contact_kernels_text(s.particles));
   for (const PairStability& p : rep.pairs) {
     const PairLaw& L = s.laws(p.a, p.b);
     log(
