@@ -61,3 +61,8 @@ set_tests_properties(bench_dem_superquadric PROPERTIES LABELS bench TIMEOUT 1800
 cosim_add_test(NAME test_dem_pack SOURCES test_pack.cpp LIBS cosim_shared LABELS quick TIMEOUT 300)
 target_compile_definitions(test_dem_pack PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_dem_pack dem flume coupler)
+# What a scene does not need is not built: no superquadric code for discs, no flume in a replay
+# (start-up lines, peak memory, the executable's symbols).
+add_test(NAME test_dem_lean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lean.py ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_CURRENT_BINARY_DIR}/lean)
+set_tests_properties(test_dem_lean PROPERTIES LABELS quick TIMEOUT 300)

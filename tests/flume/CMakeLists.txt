@@ -126,3 +126,13 @@ set_tests_properties(flume_bench_porous PROPERTIES LABELS bench TIMEOUT 1800)
 add_test(NAME flume_wave_source COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wave_source.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wave_source)
 set_tests_properties(flume_wave_source PROPERTIES LABELS quick TIMEOUT 300)
+# A scene without porous cells builds no porous model: the start-up line of what was constructed
+# and the peak memory, with and without a porous crest.
+add_test(NAME flume_lean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lean.py ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_CURRENT_BINARY_DIR}/lean)
+set_tests_properties(flume_lean PROPERTIES LABELS quick TIMEOUT 300)
+# Benchmark (not a timed test): wall and peak memory with and without a porous zone, discs against
+# superquadrics, the DEM's replay against the flume of its case (ctest -L bench -V).
+add_test(NAME bench_lean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_lean.py ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_CURRENT_BINARY_DIR}/bench_lean)
+set_tests_properties(bench_lean PROPERTIES LABELS bench TIMEOUT 1800)
