@@ -38,7 +38,7 @@ def check(ok, what):
 
 
 def measured(name, cmd):
-    rc, log, wall, rss = run_measured(cmd)
+    rc, log, wall, rss, _ = run_measured(cmd)
     print('%s: exit %d, %.2f s wall, peak RSS %.1f MiB' % (name, rc, wall, rss))
     check(rc == 0, '%s runs (exit %d)%s' % (name, rc, '' if rc == 0 else '\n' + log))
     return log, rss

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Benchmark (a table, not a timed test; CTest bench_lean, ctest -L bench -V): what leaving out
-what a scene does not need saves, in wall seconds and peak resident memory (wait4's ru_maxrss) of
-each process.
+what a scene does not need saves, in CPU and wall seconds and peak resident memory (wait4's
+rusage) of each process.
 
-usage: bench_lean.py BIN_DIR WORK_DIR [FLUME_END=0.1] [DEM_STEPS=500]
+usage: bench_lean.py BIN_DIR WORK_DIR [FLUME_END=0.1] [DEM_STEPS=500] [REPEATS=3]
 
 Rows:
 - the flume: still water in tests/flume/lean_tank.toml at flume.grid.refine = 4 (1200 x 160
@@ -29,16 +29,22 @@ def main():
     bin_dir, work = sys.argv[1], sys.argv[2]
     flume_end = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
     steps = int(sys.argv[4]) if len(sys.argv) > 4 else 500
+    repeats = int(sys.argv[5]) if len(sys.argv) > 5 else 3
     os.makedirs(work, exist_ok=True)
     flume, dem = os.path.join(bin_dir, 'flume'), os.path.join(bin_dir, 'dem')
     rows = []
 
     def row(name, cmd):
+        """The best of `repeats` runs (the least CPU time; the wall time of that run)."""
         load = open('/proc/loadavg').read().split()[0]
-        rc, log, wall, rss = run_measured(cmd)
-        if rc != 0:
-            sys.exit('%s failed (exit %d):\n%s' % (name, rc, log))
-        rows.append((name, wall, rss, load))
+        best = None
+        for _ in range(repeats):
+            rc, log, wall, rss, cpu = run_measured(cmd)
+            if rc != 0:
+                sys.exit('%s failed (exit %d):\n%s' % (name, rc, log))
+            if best is None or cpu < best[1]:
+                best = (wall, cpu, rss)
+        rows.append((name,) + best + (load,))
 
     def tank(name, case, *sets):
         cmd = [flume, 'run', os.path.join(HERE, case), '--quiet', '--out', os.path.join(work, name + '.h5'),
@@ -62,11 +68,12 @@ def main():
         row('dem run --replay, flume grid refine %d' % refine,
             lean_scenes.replay_command(dem, record, os.path.join(work, 'replay.h5'), 'flume.grid.refine=%d' % refine)
             + ['--quiet'])
-    print('flume to %g s at 1200 x 160 cells; DEM %d steps; load average at each start' % (flume_end, steps))
-    print('| scene | wall s | peak RSS MiB | load |')
-    print('|---|---|---|---|')
-    for name, wall, rss, load in rows:
-        print('| %s | %.2f | %.1f | %s |' % (name, wall, rss, load))
+    print('flume to %g s at 1200 x 160 cells; DEM %d steps; the least CPU of %d runs, its wall; load average at '
+          'the start of each row' % (flume_end, steps, repeats))
+    print('| scene | CPU s | wall s | peak RSS MiB | load |')
+    print('|---|---|---|---|---|')
+    for name, wall, cpu, rss, load in rows:
+        print('| %s | %.2f | %.2f | %.1f | %s |' % (name, cpu, wall, rss, load))
 
 
 if __name__ == '__main__':

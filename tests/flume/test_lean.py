@@ -40,7 +40,7 @@ def main():
     cells = (300 * refine) * (40 * refine)
     runs = {}
     for name in ('lean_tank', 'lean_tank_porous'):
-        rc, log, wall, rss = run_measured([os.path.join(bin_dir, 'flume'), 'run', os.path.join(HERE, name + '.toml'),
+        rc, log, wall, rss, _ = run_measured([os.path.join(bin_dir, 'flume'), 'run', os.path.join(HERE, name + '.toml'),
                                            '--out', os.path.join(work, name + '.h5'),
                                            '--set', 'flume.grid.refine=%d' % refine])
         line = log_line(log, 'constructed: ')
