@@ -32,3 +32,6 @@ cosim_add_test(NAME test_study SOURCES test_study.cpp LIBS coupler_study LABELS 
 target_include_directories(test_study PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_study PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_study coupler flume)
+
+# The start-up estimate of the caisson's horizontal added mass (REFERENCES.md 4.2) on the shipped cases.
+cosim_add_test(NAME test_coupler_added_mass SOURCES test_added_mass.cpp LIBS coupler_core LABELS unit TIMEOUT 60)
