@@ -100,14 +100,16 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   for (const char* n : kExtraNames) limit_names_.emplace_back(n);
 
   vof_ = std::make_unique<Vof>(grid_, ap_, cfg_.numerics.vof_clip);
-  filter_plain_.assign(grid_.cells(), 0);
-  for (int j = 1; j < ny - 1; ++j)
-    for (int i = 1; i < nx - 1; ++i) {
-      bool all = true;
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
-      filter_plain_[grid_.c(i, j)] = all;
-    }
+  if (cfg_.numerics.density_filter) {  // its fast path only; no filter, no map
+    filter_plain_.assign(grid_.cells(), 0);
+    for (int j = 1; j < ny - 1; ++j)
+      for (int i = 1; i < nx - 1; ++i) {
+        bool all = true;
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
+        filter_plain_[grid_.c(i, j)] = all;
+      }
+  }
   init_water();
   update_properties();
   init_pressure();
@@ -327,8 +329,9 @@ std::string Flume::constructed_text() const {
   }
   const std::string caisson =
       caisson_ ? fmt::format("{} panels, motion {}", caisson_->panels().size(), cfg_.caisson.motion) : "none";
-  return fmt::format("constructed: momentum terms {}; porous model: {}; caisson: {}; internal wave source: {}", terms,
-                     porous, caisson, wave_source_ ? "yes" : "none");
+  return fmt::format(
+      "constructed: momentum terms {}; porous model: {}; caisson: {}; internal wave source: {}; density filter: {}",
+      terms, porous, caisson, wave_source_ ? "yes" : "none", cfg_.numerics.density_filter ? "yes" : "none");
 }
 
 void Flume::update_sources(double t_next) {

@@ -75,8 +75,9 @@ class Flume {
   /// The internal wave source's start-up line; empty without one.
   std::string wave_source_text() const;
   /// The start-up line of what this case constructed: the momentum terms in their order, the
-  /// porous model, the caisson and the internal wave source, each named only when built ("none"
-  /// otherwise: a case without porous zones builds no porous model and runs no porous code).
+  /// porous model, the caisson, the internal wave source and the density filter, each named only
+  /// when built ("none" otherwise: a case without porous zones builds no porous model and runs no
+  /// porous code).
   std::string constructed_text() const;
   /// The caisson; nullptr when the case has none.
   const Caisson* caisson() const { return caisson_.get(); }
@@ -181,7 +182,8 @@ class Flume {
   std::vector<double> au_, av_, b_, Ff_;
   std::vector<double> au_rest_, av_rest_;  // with porous zones: the terms scaled in the pores
   std::vector<double> mx_, my_, vu_, vv_;
-  std::vector<unsigned char> filter_plain_;  // cells whose 3 x 3 neighbourhood is open: the filter's fast path
+  // cells whose 3 x 3 neighbourhood is open: the density filter's fast path (built with it only)
+  std::vector<unsigned char> filter_plain_;
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
   mutable double courant_rate_ = -1;  // courant(1.0) of the current velocities; < 0: not yet scanned
   bool first_ = true;

@@ -53,7 +53,8 @@ def main():
     check('constructed: momentum terms cfl, viscosity, gravity waves; porous model: 1 zone (van-gent);' in porous[0],
           'with the crest: the three terms and the porous model of its one zone')
     for line in (plain[0], porous[0]):
-        check('caisson: none; internal wave source: none' in line, 'no caisson, no wave source in either')
+        check('caisson: none; internal wave source: none; density filter: none' in line,
+              'no caisson, no wave source, no density filter in either')
     expected = 5 * 8 * cells / 2**20
     saved = porous[1] - plain[1]
     check(saved > 0.75 * expected,
