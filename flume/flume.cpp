@@ -100,14 +100,16 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   for (const char* n : kExtraNames) limit_names_.emplace_back(n);
 
   vof_ = std::make_unique<Vof>(grid_, ap_, cfg_.numerics.vof_clip);
-  filter_plain_.assign(grid_.cells(), 0);
-  for (int j = 1; j < ny - 1; ++j)
-    for (int i = 1; i < nx - 1; ++i) {
-      bool all = true;
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
-      filter_plain_[grid_.c(i, j)] = all;
-    }
+  if (cfg_.numerics.density_filter) {  // its fast path only; no filter, no map
+    filter_plain_.assign(grid_.cells(), 0);
+    for (int j = 1; j < ny - 1; ++j)
+      for (int i = 1; i < nx - 1; ++i) {
+        bool all = true;
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
+        filter_plain_[grid_.c(i, j)] = all;
+      }
+  }
   init_water();
   update_properties();
   init_pressure();
@@ -316,6 +318,22 @@ void Flume::advect_vof(double dt) {
 // into the fluid at w . n puts w . n L (m^2/s) into the cell beside it (the net-flux mechanism;
 // a later internal wave source adds its cells here).
 std::string Flume::wave_source_text() const { return wave_source_ ? wave_source_->describe() : std::string(); }
+
+std::string Flume::constructed_text() const {
+  std::string terms;
+  for (const auto& t : terms_) terms += fmt::format("{}{}", terms.empty() ? "" : ", ", t->name());
+  std::string porous = "none";
+  if (porous_) {
+    porous = fmt::format("{} zone{} (", cfg_.porous.size(), cfg_.porous.size() == 1 ? "" : "s");
+    for (std::size_t k = 0; k < cfg_.porous.size(); ++k) porous += (k ? ", " : "") + cfg_.porous[k].law;
+    porous += ")";
+  }
+  const std::string caisson =
+      caisson_ ? fmt::format("{} panels, motion {}", caisson_->panels().size(), cfg_.caisson.motion) : "none";
+  return fmt::format(
+      "constructed: momentum terms {}; porous model: {}; caisson: {}; internal wave source: {}; density filter: {}",
+      terms, porous, caisson, wave_source_ ? "yes" : "none", cfg_.numerics.density_filter ? "yes" : "none");
+}
 
 void Flume::update_sources(double t_next) {
   src_cell_.clear();
