@@ -3,7 +3,7 @@ target_link_libraries(coupling_schema PUBLIC cosim_shared)
 
 # Transport (the shared-memory segment), endpoints (a solver's side) and the window scheme:
 # flume and dem link this library to take part in a coupled run.
-add_library(coupler_transport STATIC segment.cpp endpoint.cpp scheme.cpp relaxation.cpp)
+add_library(coupler_transport STATIC segment.cpp endpoint.cpp scheme.cpp relaxation.cpp checkpoint.cpp)
 target_include_directories(coupler_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coupler_transport PUBLIC cosim_shared Boost::headers Threads::Threads rt cosim_flags)
 

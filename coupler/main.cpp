@@ -30,11 +30,17 @@ int main(int argc, char** argv) {
     c.add_flag("--quick", quick, "The quick variant: each sweep's quick values and study.quick_set");
     c.add_option("--jobs,-j", jobs, "Runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
   };
+  cosim::Subcommand run{"run",
+                        "Run a case: starts flume and dem from the same bin/ folder; writes RUN/run.h5.",
+                        [](const cosim::RunOptions& o) { return coupler::run_case(o); },
+                        false,
+                        false,
+                        "run",
+                        true};
+  run.restart_help =
+      "RUN/ folder of a coupled run that stopped: continue it from its last checkpoint (RUN/checkpoints/)";
   return cosim::cli_main("coupler",
                          "Runs the flume and the DEM of a case as two coupled processes (coupler bench --help: the "
                          "window round trip between stand-in solvers).",
-                         argc, argv,
-                         {{"run", "Run a case: starts flume and dem from the same bin/ folder; writes RUN/run.h5.",
-                           [](const cosim::RunOptions& o) { return coupler::run_case(o); }, false, false, "run", true},
-                          study});
+                         argc, argv, {run, study});
 }

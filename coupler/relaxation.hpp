@@ -22,6 +22,10 @@
 #include <optional>
 #include <string>
 
+namespace cosim {
+class Archive;
+}
+
 namespace coupler {
 
 using Motion = std::array<double, 3>;  // u, v (m/s), omega (rad/s)
@@ -37,6 +41,8 @@ class Aitken {
   /// The next guess from the guess x and its residual r.
   Motion update(const Motion& x, const Motion& r);
   double factor() const { return omega_; }
+  /// The factor and the last residual, to or from a checkpoint (coupler/checkpoint.cpp).
+  void checkpoint(cosim::Archive& a);
 
  private:
   double dot(const Motion& a, const Motion& b) const;
@@ -61,6 +67,9 @@ class GrowthWatch {
   /// Windows of growth in a row so far, and the finding so far (for a side's failure message).
   int run() const { return run_; }
   std::string describe(double t_end) const;
+  /// What it has seen, to or from a checkpoint (coupler/checkpoint.cpp): a continued run takes
+  /// the same decision at the same window.
+  void checkpoint(cosim::Archive& a);
 
  private:
   int windows_;

@@ -17,9 +17,11 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "case_settings.hpp"
 #include "cosim/case.hpp"
+#include "cosim/checkpoint.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "scheme.hpp"
@@ -36,8 +38,9 @@ constexpr double kStartupSeconds = 600.0;
 /// RUN/coupling.h5: /windows, one row per window (DESIGN.md section 4).
 class WindowLog {
  public:
-  WindowLog(const std::string& path, const cosim::Case& c)
-      : file_(path, c.text_after_overrides(), c.real("output.flush_interval")) {
+  /// `keep`: a restart's rows to keep (nullptr: a new file).
+  WindowLog(const std::string& path, const cosim::Case& c, const cosim::h5::File::Rows* keep)
+      : file_(path, c.text_after_overrides(), c.real("output.flush_interval"), keep) {
     using cosim::h5::ColumnType;
     rows_ = &file_.series("/windows", {{"dt", {}, ColumnType::Real, "s"},
                                        {"substeps", {}, ColumnType::Int, ""},
@@ -62,6 +65,12 @@ class WindowLog {
     file_.attribute("/windows", name, v);
   }
   void flush() { file_.flush(); }
+  /// A checkpoint: the rows (flushed first, so the file holds them) and the sums.
+  void checkpoint(cosim::Archive& a) {
+    a.output(file_);
+    a.io("log/windows", windows), a.io("log/flume_seconds", flume_s), a.io("log/dem_seconds", dem_s);
+    a.io("log/exchange_seconds", exchange_s);
+  }
   long windows = 0;
   double flume_s = 0, dem_s = 0, exchange_s = 0;
 
@@ -135,6 +144,65 @@ int run_side_by_side(const cosim::Case& c, const cosim::RunOptions& o) {
   return cosim::kExitOk;
 }
 
+/// The checkpoint a restart continues from: the newest window that the coupler, the flume and the
+/// DEM all have in RUN/checkpoints/ (each side keeps its last two, and the coupler writes its own
+/// only once both sides have written theirs).
+struct Restart {
+  std::uint64_t window = 0;
+  double t = 0;
+  std::string flume, dem, coupler;  // the three files
+};
+
+Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir) {
+  const std::string folder = (run_dir / "checkpoints").string();
+  const auto mine = cosim::checkpoint_windows(folder, "coupler");
+  const auto flume = cosim::checkpoint_windows(folder, "flume"), dem = cosim::checkpoint_windows(folder, "dem");
+  auto has = [](const std::vector<std::uint64_t>& v, std::uint64_t w) {
+    return std::binary_search(v.begin(), v.end(), w);
+  };
+  for (auto it = mine.rbegin(); it != mine.rend(); ++it) {
+    if (!has(flume, *it) || !has(dem, *it)) continue;
+    Restart r{*it, 0, cosim::checkpoint_path(folder, "flume", *it), cosim::checkpoint_path(folder, "dem", *it),
+              cosim::checkpoint_path(folder, "coupler", *it)};
+    // every file opens and is of this window (a corrupt one is named before anything starts)
+    for (const std::string& f : {r.flume, r.dem, r.coupler}) {
+      cosim::Archive a(f, cosim::Archive::Mode::Read);
+      long w = -1;
+      a.io(f == r.coupler ? "coordinator/window" : "window", w);
+      if (w != long(r.window))
+        throw cosim::InputError(fmt::format("{}: holds window {}, its name says {} (damaged?)", f, w, r.window));
+    }
+    cosim::Archive a(r.coupler, cosim::Archive::Mode::Read);
+    a.io("coordinator/t", r.t);
+    // the same case, but for run.end_time (a run may be extended): both read with this run's end time
+    std::string saved;
+    a.text("case", saved);
+    const std::string end = fmt::format("run.end_time={:.17g}", c.real("run.end_time"));
+    // the merged text, without its comment lines (the first names the file and the overrides)
+    auto resolved = [&](const std::string& text) {
+      std::string out, line;
+      std::istringstream in(cosim::load_case_text(text, r.coupler, {end}).text_after_overrides());
+      while (std::getline(in, line))
+        if (line.rfind('#', 0) != 0) out += line + "\n";
+      return out;
+    };
+    if (resolved(saved) != resolved(c.text_after_overrides()))
+      throw cosim::InputError(fmt::format(
+          "{}: the checkpoint is of another case: only run.end_time may differ from the case the run was started "
+          "with (RUN/case.toml; give the same --set overrides)",
+          r.coupler));
+    if (c.real("run.end_time") <= r.t * (1 + 1e-12))
+      c.fail("run.end_time", fmt::format("the checkpoint {} is at t = {:.9g} s: nothing left to run (raise "
+                                         "run.end_time to extend the run)",
+                                         r.coupler, r.t));
+    return r;
+  }
+  throw cosim::InputError(
+      fmt::format("{}: no checkpoint that the coupler, the flume and the DEM all wrote (coupler: {}, flume: {}, dem: "
+                  "{} files; coupling.checkpoint_interval = {} windows)",
+                  folder, mine.size(), flume.size(), dem.size(), c.integer("coupling.checkpoint_interval")));
+}
+
 }  // namespace
 
 int run_case(const cosim::RunOptions& o) {
@@ -142,7 +210,18 @@ int run_case(const cosim::RunOptions& o) {
   if (!c.has("flume") || !c.has("dem") || !c.has("flume.caisson")) return run_side_by_side(c, o);
   const Endpoint::Settings settings = settings_from_case(c);
   const double t_end = c.real("run.end_time"), heartbeat = c.real("coupling.heartbeat_timeout");
-  const std::filesystem::path run_dir = o.out;
+  if (!o.restart.empty() && o.out != "run" && std::filesystem::path(o.out) != std::filesystem::path(o.restart))
+    throw cosim::InputError(
+        fmt::format("coupler run --restart {} --out {}: a restart continues the run in its own "
+                    "folder; leave out --out",
+                    o.restart, o.out));
+  const std::filesystem::path run_dir = o.restart.empty() ? o.out : o.restart;
+  if (!o.restart.empty() && !std::filesystem::is_directory(run_dir))
+    throw cosim::InputError(fmt::format("coupler run --restart {}: no such folder", o.restart));
+  std::optional<Restart> restart;
+  if (!o.restart.empty()) restart = find_restart(c, run_dir);
+  const std::string checkpoints = (run_dir / "checkpoints").string();
+  const auto interval = std::uint64_t(c.integer("coupling.checkpoint_interval"));
   std::filesystem::create_directories(run_dir);
   {
     std::ofstream keep(run_dir / "case.toml");
@@ -158,15 +237,20 @@ int run_case(const cosim::RunOptions& o) {
   h.scheme = settings.scheme;
   const std::string bin = own_bin_dir();
   setenv("COSIM_PROGRESS", "plain", 1);  // two solvers, one terminal: plain log lines from each
-  auto args_for = [&](const std::string& out) {
+  auto args_for = [&](const std::string& out, const std::string& from) {
     std::vector<std::string> a{"run", o.case_file, "--attach", seg.name(), "--out", out};
     for (const auto& s : o.overrides) a.insert(a.end(), {"--set", s});
     if (o.quiet) a.push_back("--quiet");
+    if (restart) a.insert(a.end(), {"--restart", from});
     return a;
   };
   std::vector<Child> children;
-  children.push_back(spawn("flume", bin + "/flume", args_for((run_dir / "flume.h5").string())));
-  children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string())));
+  children.push_back(
+      spawn("flume", bin + "/flume", args_for((run_dir / "flume.h5").string(), restart ? restart->flume : "")));
+  children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string(), restart ? restart->dem : "")));
+  if (restart)
+    log(fmt::format("continuing from the checkpoint of window {} (t = {:.9g} s): {}", restart->window, restart->t,
+                    restart->coupler));
   log(fmt::format("segment {}; {} scheme, {}, windows up to {:g} s, heartbeat timeout {:g} s", seg.name(),
                   c.text("coupling.scheme"), c.text("coupling.mode"), settings.max_window, heartbeat));
 
@@ -187,19 +271,51 @@ int run_case(const cosim::RunOptions& o) {
   // implicit: passes over all windows, the most in one, windows accepted unconverged
   long passes = 0, most_passes = 0, unconverged = 0;
   std::optional<std::string> unstable;
-  std::optional<WindowLog> record(std::in_place, (run_dir / "coupling.h5").string(), c);
+  std::optional<cosim::Archive> resume;
+  cosim::h5::File::Rows keep;
+  if (restart) {
+    resume.emplace(restart->coupler, cosim::Archive::Mode::Read);
+    keep = resume->output_rows();
+  }
+  std::optional<WindowLog> record(std::in_place, (run_dir / "coupling.h5").string(), c, restart ? &keep : nullptr);
   WindowLog& windows = *record;
   std::optional<PartnerFailed> failure;
   int signal = 0;
   const auto wall0 = std::chrono::steady_clock::now();
   cosim::Progress progress("coupler", t_end, o.quiet);
+  // What a checkpoint holds beside the coordinator's state: the run's counts and coupling.h5's rows.
+  auto run_state = [&](cosim::Archive& a) {
+    coord.checkpoint(a);
+    a.io("run/passes", passes), a.io("run/most_passes", most_passes), a.io("run/unconverged", unconverged);
+    windows.checkpoint(a);
+  };
+  // A checkpoint of window N is committed once window N + 1 is done: by then both sides have
+  // written theirs of N (at the start of N + 1), so a coupler checkpoint always has its partners.
+  std::optional<cosim::Archive> pending;
+  std::uint64_t pending_window = 0, last_checkpoint = restart ? restart->window : 0;
   try {
     coord.wait_ready(kStartupSeconds);
+    if (resume) {
+      run_state(*resume);
+      resume.reset();
+    }
     log(fmt::format("both sides ready: {} panels; running to {:g} s", seg.panel_count(), t_end));
-    double t = 0;
+    double t = restart ? restart->t : 0;
     const double eps = 1e-9 * std::max(1.0, t_end);
     while (t < t_end - eps) {
       const WindowReport r = coord.run_window(t, t_end);
+      const std::uint64_t window = h.window_seq.load();
+      if (pending && window == pending_window + 1) {
+        // both sides wrote theirs of that window at the start of this one, before they finished it
+        for (const char* side : {"flume", "dem"})
+          if (!std::filesystem::exists(cosim::checkpoint_path(checkpoints, side, pending_window)))
+            throw cosim::RunError(
+                fmt::format("{}: the {} did not write its checkpoint of window {}", checkpoints, side, pending_window));
+        pending->commit();
+        pending.reset();
+        cosim::remove_checkpoints_before(checkpoints, "coupler", last_checkpoint);
+        last_checkpoint = pending_window;
+      }
       windows.add(r);
       passes += r.iterations, most_passes = std::max<long>(most_passes, r.iterations);
       if (!r.converged && unconverged++ == 0)
@@ -210,8 +326,16 @@ int run_case(const cosim::RunOptions& o) {
                         "{:.3g} m/s; warned once, counted at the end",
                         r.t_end, iteration.max_iterations, r.residual, iteration.tolerance * iteration.gravity * r.dt));
       t = r.t_end;
+      if (interval > 0 && window % interval == 0 && window > last_checkpoint && t < t_end - eps) {
+        pending.emplace(cosim::checkpoint_path(checkpoints, "coupler", window), cosim::Archive::Mode::Write);
+        std::string text = c.text_after_overrides();
+        pending->text("case", text);
+        run_state(*pending);
+        pending_window = window;
+      }
       progress.update(t, fmt::format("window {:.3g} s, {} sub-steps", r.dt, r.substeps));
     }
+    pending.reset();  // the last window's: no window after it, so the sides wrote none
     coord.finish();
   } catch (const CouplingUnstable& e) {
     coord.abort();

@@ -31,6 +31,10 @@ void declare_coupling_keys(Schema& s) {
             "parallel, serial: stop the run when the change of the caisson's velocity between windows has grown "
             "geometrically (x1.3 or more a window) over this many windows in a row: the added-mass instability of "
             "the explicit exchange; 0: no check.");
+  s.integer("coupling.checkpoint_interval", 1000, "-", Range::closed(0, 1000000000),
+            "Windows between checkpoints (RUN/checkpoints/: flume, dem and coupler state at the end of every this "
+            "many-th window; `coupler run CASE --restart RUN/` continues from the last); 0: none. 1000 windows: a "
+            "simulated second at the 1 ms windows of the explicit schemes, under 1 % of the run's time to write.");
   s.integer("coupling.max_panels", 4096, "-", Range::closed(1, 1 << 24),
             "Most panels the shared-memory segment holds (the flume's caisson panels must fit).");
 }

@@ -82,6 +82,11 @@ class Coordinator {
   /// What the instability watch has seen when a side fails: growth over a few windows explains a
   /// runaway that a side stopped first (empty when there was none).
   std::string growth_so_far() const;
+  /// What the coordinator carries from window to window (the implicit scheme's accepted velocity,
+  /// acceleration and Aitken factor, the watch's history, the window count) and the exchanged
+  /// values in the segment (both buffers of each, and which one is read), to or from a checkpoint
+  /// (coupler/checkpoint.cpp). Reading: after wait_ready, before the first window.
+  void checkpoint(cosim::Archive& a);
 
  private:
   double open_window(double t0, double t_end);

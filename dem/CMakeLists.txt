@@ -13,7 +13,7 @@ if(OpenMP_CXX_FOUND)
 endif()
 
 # The case file -> Scene mapping and the run (case loader, HDF5 output).
-add_library(dem_run STATIC case_scene.cpp run.cpp replay.cpp)
+add_library(dem_run STATIC case_scene.cpp run.cpp replay.cpp checkpoint.cpp)
 target_link_libraries(dem_run PUBLIC dem_core coupler_transport cosim_schema cosim_shared PRIVATE fmt::fmt cosim_flags)
 
 add_executable(dem main.cpp)

@@ -12,6 +12,10 @@
 #include "model.hpp"
 #include "superquadric.hpp"
 
+namespace cosim {
+class Archive;
+}
+
 namespace dem {
 
 /// Disc-disc candidate pairs, i < j, with their tangential spring history.
@@ -56,6 +60,9 @@ class NeighborList {
   SqPairs sq_sq, sq_disc;  // superquadric-superquadric, superquadric-disc (either of i, j the superquadric)
   WallPairs sq_walls;      // superquadric-wall
   long builds() const { return builds_; }
+  /// The lists with their springs and warm starts, the reference positions and counts, to or from
+  /// a checkpoint (dem/checkpoint.cpp); the build's scratch is left out.
+  void checkpoint(cosim::Archive& a);
   double skin() const { return skin_; }
 
  private:

@@ -9,10 +9,12 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "case_scene.hpp"
 #include "cosim/case.hpp"
+#include "cosim/checkpoint.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
@@ -108,8 +110,10 @@ void check_start_overlaps(const cosim::Case& c, const CaseScene& cs, bool quiet)
 /// dem.h5 as DESIGN.md section 4: /caisson, /particles, /diagnostics.
 class Output {
  public:
-  Output(const std::string& path, const cosim::Case& c, const Simulation& sim, int caisson)
-      : file_(path, c.text_after_overrides(), c.real("output.flush_interval")), sim_(sim), caisson_(caisson) {
+  /// `keep`: a restart's rows to keep of each series (nullptr: a new file).
+  Output(const std::string& path, const cosim::Case& c, const Simulation& sim, int caisson,
+         const cosim::h5::File::Rows* keep = nullptr)
+      : file_(path, c.text_after_overrides(), c.real("output.flush_interval"), keep), sim_(sim), caisson_(caisson) {
     const Particles& p = sim.particles();
     n_ = p.size();
     std::vector<double> shape(3 * n_);
@@ -165,6 +169,12 @@ class Output {
   }
 
   void flush_if_due() { file_.maybe_flush(); }
+  /// A checkpoint: the rows of every series (flushed first, so the file holds them) and the
+  /// snapshot times of the sidecar.
+  void checkpoint(cosim::Archive& a) {
+    a.output(file_);
+    a.io("output/snapshot_times", times_);
+  }
 
   /// What `dem pack` measured, as attributes of /pack.
   void pack_notes(const PackResult& r) {
@@ -376,17 +386,37 @@ void check_panels(const CaseScene& cs, const InterfaceRecord& rec) {
 /// each window's first pass saves the window-start state (`save`: the simulation's and the run
 /// loop's) and holds the rows; a repeated pass restores it (`restore`) and drops them; the next
 /// window, or the run's end, accepts the last pass and writes them.
-template <class AfterStep, class Save, class Restore>
+/// Checkpoints: every coupling.checkpoint_interval windows, at the start of the window after (when
+/// the window before is accepted), `run_state(a)` and this loop's own state go to
+/// RUN/checkpoints/dem-<window>.h5; a restart (`resume`) reads this loop's state from it.
+template <class AfterStep, class Save, class Restore, class State>
 void run_windows(const std::string& segment, const cosim::Case& c, const CaseScene& cs, Simulation& sim, Output& out,
-                 AfterStep&& after_step, Save&& save, Restore&& restore, bool quiet) {
+                 AfterStep&& after_step, Save&& save, Restore&& restore, State&& run_state, cosim::Archive* resume,
+                 const std::string& checkpoints, bool quiet) {
   const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
   coupler::Endpoint ep(segment, coupler::Side::Dem, 600.0);
   const double dem_dt = sim.dt(), end = c.real("run.end_time"), tol = 1e-9 * std::max(1.0, end);
   const auto k = std::size_t(cs.caisson);
-  const double x0 = sim.bodies().x[k], y0 = sim.bodies().y[k], theta0 = sim.bodies().theta[k];
+  std::array<double, 3> start{sim.bodies().x[k], sim.bodies().y[k], sim.bodies().theta[k]};
   std::vector<double> own;
   for (const Panel& q : cs.panels) own.insert(own.end(), {q.x, q.y, q.nx, q.ny, q.length});
   long step = 0;
+  // The flume's pressures of a window reflect the caisson's acceleration of the window before
+  // (serial) or of the one before that (parallel): the accelerations handed over, newest first.
+  std::array<std::array<double, 3>, 2> handed{};
+  cosim::CheckpointClock checkpoint{static_cast<std::uint64_t>(c.integer("coupling.checkpoint_interval")), 0};
+  auto loop_state = [&](cosim::Archive& a) {
+    auto in = a.scope("windows");
+    a.io("caisson_start", start), a.io("step", step), a.io("handed_newest", handed[0]);
+    a.io("handed_before", handed[1]);
+  };
+  if (resume) {
+    long w = 0;
+    resume->io("window", w);
+    checkpoint.last = std::uint64_t(w);
+    loop_state(*resume);
+  }
+  const double x0 = start[0], y0 = start[1], theta0 = start[2];
   try {
     const auto theirs = ep.wait_panels();
     if (std::string m = ep.handshake(own, settings); !m.empty()) {
@@ -410,12 +440,14 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
       bw.added_mx[k] = am[0], bw.added_my[k] = am[1], bw.added_inertia[k] = am[2];
       load.added = {am[0], am[1], am[2]};
     }
-    // The flume's pressures of a window reflect the caisson's acceleration of the window before
-    // (serial) or of the one before that (parallel): the accelerations handed over, newest first.
-    std::array<std::array<double, 3>, 2> handed{};
     const bool implicit = settings.scheme == 2;
     long saved_step = 0;
     while (auto w = ep.next_window()) {
+      if (checkpoint.due(w->seq, w->iteration)) {
+        out.window_rows.release();  // the window before is accepted: its rows are the file's
+        checkpoint.write(checkpoints, "dem", w->seq - 1, c.text_after_overrides(),
+                         [&](cosim::Archive& a) { run_state(a), loop_state(a); });
+      }
       if (implicit && w->iteration == 0) {
         out.window_rows.release();
         save();
@@ -505,6 +537,8 @@ void still_water_load(const cosim::Case& c, const CaseScene& cs, Simulation& sim
 
 int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
+  cosim::h5::File::Rows keep;
+  const std::unique_ptr<cosim::Archive> resume = cosim::open_restart(kProgram, o.restart, o.attach, keep);
   CaseScene cs = scene_from_case(c);
   for (const std::string& note : cs.notes) cosim::log_line(kProgram, o.quiet, note);
   const double allowed_dt = check_time_step(c, cs, o.quiet);
@@ -547,14 +581,27 @@ int run_case(const cosim::RunOptions& o) {
     still_water_load(c, cs, sim, o.quiet);
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
-  Output out(o.out, c, sim, cs.caisson);
+  Output out(o.out, c, sim, cs.caisson, resume ? &keep : nullptr);
   cosim::Progress progress(kProgram, end, o.quiet);
   double worst = 0, worst_time = 0, worst_since_row = 0;
   bool warned = false, finite = true;
   double check_seconds = 0;
   long checks = 0;
-  out.snapshot();
-  out.series(0.0);
+  // What a checkpoint holds beside the simulation's state: the loop's watch and clocks, the output's rows.
+  auto run_state = [&](cosim::Archive& a) {
+    sim.checkpoint(a);
+    out.checkpoint(a);
+    auto in = a.scope("run");
+    a.io("worst", worst), a.io("worst_time", worst_time), a.io("worst_since_row", worst_since_row);
+    a.io("warned", warned), a.io("next_series", series_clock.next), a.io("next_snapshot", snapshot_clock.next);
+    a.io("check_seconds", check_seconds), a.io("checks", checks);
+  };
+  if (resume) {
+    run_state(*resume);  // the rows up to the checkpoint are in the file already
+  } else {
+    out.snapshot();
+    out.series(0.0);
+  }
   // After each step: overlap watch, the finite check, the rows that are due (and at the last step).
   auto after_step = [&](long k, double step_dt, bool last) {
     const double ov = sim.contacts().max_overlap_ratio;
@@ -620,7 +667,8 @@ int run_case(const cosim::RunOptions& o) {
   };
   try {
     if (!o.attach.empty()) {
-      run_windows(o.attach, c, cs, sim, out, after_step, save, restore, o.quiet);
+      run_windows(o.attach, c, cs, sim, out, after_step, save, restore, run_state, resume.get(),
+                  (std::filesystem::path(o.out).parent_path() / "checkpoints").string(), o.quiet);
     } else {
       for (long k = 1; k <= steps; ++k) {
         plan.before_step(sim);

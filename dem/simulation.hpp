@@ -16,6 +16,10 @@
 #include "neighbor_list.hpp"
 #include "panels.hpp"
 
+namespace cosim {
+class Archive;
+}
+
 namespace dem {
 
 /// Wall seconds spent in each phase of the step, for the end-of-run log.
@@ -69,6 +73,9 @@ class Simulation {
   };
   void save(State& into) const;
   void restore(const State& from);
+  /// What evolves of that state, to or from a checkpoint file (dem/checkpoint.cpp), bit-exact; what
+  /// the case gives (shapes, masses, materials, laws, walls) comes from the case on a restart.
+  void checkpoint(cosim::Archive& a);
   /// Kinetic energy (translation + rotation) of free discs and bodies, J per thickness,
   /// from the half-step velocities.
   double kinetic_energy() const;

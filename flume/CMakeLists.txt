@@ -16,7 +16,7 @@ endif()
 add_library(flume_case STATIC case_config.cpp)
 target_link_libraries(flume_case PUBLIC flume_core cosim_schema cosim_shared PRIVATE cosim_flags)
 
-add_executable(flume main.cpp run.cpp)
+add_executable(flume main.cpp run.cpp checkpoint.cpp)
 target_link_libraries(flume PRIVATE flume_case flume_core coupler_transport cosim_schema cosim_shared CLI11::CLI11 cosim_flags)
 
 # Wave theories for the wave maker (linear, Stokes II and V, solitary, stream function, cnoidal,

@@ -13,7 +13,6 @@
 // The flume calls a
 // side once per phase (a loop over the side's faces inside), never per cell.
 #pragma once
-#include <any>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -73,10 +72,11 @@ class Boundary {
   /// Water fraction (0..1) of the fluid entering through each face, into F_in[m] (size n).
   /// Default: the boundary cell's own F (what is beside the face flows in).
   virtual void inflow_fraction(const Flume& fl, std::span<double> F_in) const;
-  /// What of the side evolves from step to step (an absorber's filter, a paddle's velocity), for
-  /// a coupling window that is repeated (Flume::save_state); nothing for a side without state.
-  virtual std::any save() const { return {}; }
-  virtual void restore(const std::any& /*saved*/) {}
+  /// What of the side evolves from step to step (an absorber's filter, a paddle's velocity), as
+  /// doubles (bit-exact), for a coupling window that is repeated (Flume::save_state) and for a
+  /// checkpoint; empty for a side without state. set_state takes what state() gave.
+  virtual std::vector<double> state() const { return {}; }
+  virtual void set_state(std::span<const double> /*s*/) {}
   /// A line for the start-up log ("left: generating, stokes2 H 0.08 m T 1.5 s ...").
   virtual std::string describe() const;
 

@@ -11,7 +11,6 @@
 // height H = S 4 sinh^2(kh) / (sinh 2kh + 2kh) (Biesel 1951; REFERENCES.md 2.2).
 #include <fmt/format.h>
 
-#include <any>
 #include <cmath>
 
 #include "boundary.hpp"
@@ -50,8 +49,8 @@ class Piston final : public Boundary {
     for (int m = 0; m < faces_.n; ++m) un[faces_.face(m)] = U_;
   }
   // the position is r X0 sin(wt) at any t: only the velocity of the last step evolves
-  std::any save() const override { return U_; }
-  void restore(const std::any& saved) override { U_ = std::any_cast<double>(saved); }
+  std::vector<double> state() const override { return {U_}; }
+  void set_state(std::span<const double> s) override { U_ = s[0]; }
   std::string describe() const override {
     return fmt::format(
         "left: piston, stroke {:.4g} m, T {:.4g} s, depth {:.4g} m: kh {:.3f}, Biesel H/S {:.4f}, "

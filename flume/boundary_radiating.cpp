@@ -13,7 +13,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <any>
 #include <cmath>
 #include <optional>
 
@@ -60,14 +59,13 @@ class Radiating final : public Boundary {
     const double u = U_ * depth_ / std::max(depth_ + eta_, 0.1 * depth_);
     for (int m = 0; m < faces_.n; ++m) un[faces_.face(m)] = g.yf[std::size_t(m)] < surface ? u : 0.0;
   }
-  struct State {
-    waves::ActiveAbsorber absorber;
-    double eta, mean, U;
-  };
-  std::any save() const override { return State{*absorber_, eta_, mean_, U_}; }
-  void restore(const std::any& saved) override {
-    const State& s = std::any_cast<const State&>(saved);
-    absorber_ = s.absorber, eta_ = s.eta, mean_ = s.mean, U_ = s.U;
+  std::vector<double> state() const override {
+    const auto f = absorber_->filter_state();
+    return {f[0], f[1], f[2], eta_, mean_, U_};
+  }
+  void set_state(std::span<const double> s) override {
+    absorber_->set_filter_state({s[0], s[1], s[2]});
+    eta_ = s[3], mean_ = s[4], U_ = s[5];
   }
   std::string describe() const override {
     return fmt::format(

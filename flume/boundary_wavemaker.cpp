@@ -230,18 +230,23 @@ class WaveMaker final : public Boundary {
       F_in[std::size_t(m)] = std::clamp((surface - g.yf[std::size_t(m)]) / g.dy[std::size_t(m)], 0.0, 1.0);
   }
 
-  struct State {
-    double t_end, r_end, eta_end, eta_mid, correction, mean_error;
-    std::vector<double> uw, ww;
-    std::optional<waves::ActiveAbsorber> absorber;
-  };
-  std::any save() const override {
-    return State{t_end_, r_end_, eta_end_, eta_mid_, correction_, mean_error_, uw_, ww_, absorber_};
+  // t_end, r_end, eta_end, eta_mid, correction, mean_error, uw, ww (faces each), the absorber's filter
+  std::vector<double> state() const override {
+    std::vector<double> s{t_end_, r_end_, eta_end_, eta_mid_, correction_, mean_error_};
+    s.insert(s.end(), uw_.begin(), uw_.end());
+    s.insert(s.end(), ww_.begin(), ww_.end());
+    if (absorber_) {
+      const auto f = absorber_->filter_state();
+      s.insert(s.end(), f.begin(), f.end());
+    }
+    return s;
   }
-  void restore(const std::any& saved) override {
-    const State& s = std::any_cast<const State&>(saved);
-    t_end_ = s.t_end, r_end_ = s.r_end, eta_end_ = s.eta_end, eta_mid_ = s.eta_mid;
-    correction_ = s.correction, mean_error_ = s.mean_error, uw_ = s.uw, ww_ = s.ww, absorber_ = s.absorber;
+  void set_state(std::span<const double> s) override {
+    t_end_ = s[0], r_end_ = s[1], eta_end_ = s[2], eta_mid_ = s[3], correction_ = s[4], mean_error_ = s[5];
+    std::size_t k = 6;
+    for (double& u : uw_) u = s[k++];
+    for (double& w : ww_) w = s[k++];
+    if (absorber_) absorber_->set_filter_state({s[k], s[k + 1], s[k + 2]});
   }
 
   std::string describe() const override {

@@ -139,7 +139,7 @@ struct Flume::SavedState {
   std::vector<int> src_cell;  // the last step's sources: the next step's VOF adds their water
   std::vector<double> src_rate;
   StepLog log;
-  std::array<std::any, 4> sides;
+  std::array<std::vector<double>, 4> sides;
 };
 
 Flume::~Flume() = default;
@@ -154,7 +154,7 @@ void Flume::save_state() {
   s.caisson_vel = caisson_vel_, s.caisson_acc = caisson_acc_;
   s.src_cell = src_cell_, s.src_rate = src_rate_;
   s.log = log_;
-  for (int k = 0; k < 4; ++k) s.sides[k] = sides_[k]->save();
+  for (int k = 0; k < 4; ++k) s.sides[k] = sides_[k]->state();
 }
 
 void Flume::restore_state() {
@@ -167,7 +167,7 @@ void Flume::restore_state() {
   caisson_vel_ = s.caisson_vel, caisson_acc_ = s.caisson_acc;
   src_cell_ = s.src_cell, src_rate_ = s.src_rate;
   log_ = s.log;
-  for (int k = 0; k < 4; ++k) sides_[k]->restore(s.sides[k]);
+  for (int k = 0; k < 4; ++k) sides_[k]->set_state(s.sides[k]);
   courant_rate_ = -1;
 }
 

@@ -28,6 +28,10 @@
 #include "terms.hpp"
 #include "vof.hpp"
 
+namespace cosim {
+class Archive;
+}
+
 namespace flume {
 
 /// What one step did: the /diagnostics row.
@@ -90,6 +94,9 @@ class Flume {
   /// implicit scheme repeats starts again from it and repeats to the last bit (test flume_caisson).
   void save_state();
   void restore_state();
+  /// The same state to or from a checkpoint file (flume/checkpoint.cpp; cosim/checkpoint.hpp),
+  /// bit-exact: a run continued from it steps as the run that wrote it.
+  void checkpoint(cosim::Archive& a);
   /// Water that has crossed the caisson's top past its back since the start (m^2, shoreward +).
   double overtopping_total() const { return overtopping_total_; }
   /// Water the volume sources (the moving caisson's walls) have added since the start (m^2).

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "cosim/case.hpp"
+#include "cosim/checkpoint.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
@@ -40,10 +41,11 @@ double cpu_seconds() {
 /// flume.h5: /grid, /fields snapshots, /probes, /diagnostics every step.
 class Output {
  public:
+  /// `keep`: a restart's rows to keep of each series (nullptr: a new file).
   Output(const std::string& path, const cosim::Case& c, const Flume& fl, std::vector<double> probe_x,
-         double still_level)
+         double still_level, const cosim::h5::File::Rows* keep)
       : path_(path),
-        file_(path, c.text_after_overrides(), c.real("output.flush_interval")),
+        file_(path, c.text_after_overrides(), c.real("output.flush_interval"), keep),
         probe_x_(std::move(probe_x)),
         still_(still_level) {
     const Grid& g = fl.grid();
@@ -155,6 +157,12 @@ class Output {
   }
 
   void summary(const std::string& name, double value) { file_.attribute("/diagnostics", name, value); }
+  /// A checkpoint: the rows of every series (flushed first, so the file holds them) and the
+  /// snapshot times of the sidecar.
+  void checkpoint(cosim::Archive& a) {
+    a.output(file_);
+    a.io("output/snapshot_times", times_);
+  }
   void finish(const Flume& fl) {
     file_.flush();
     write_xdmf(fl);
@@ -248,9 +256,14 @@ std::optional<std::array<double, 3>> take_settled_pose(const cosim::Case& c, Con
 /// Implicit: each window's first pass saves the window-start state (`save`: the flume's and the
 /// run loop's) and holds the output rows; a repeated pass restores it (`restore`) and drops them;
 /// the next window, or the run's end, accepts the last pass and writes them.
-template <class OneStep, class Log, class Save, class Restore>
+///
+/// Checkpoints: every coupling.checkpoint_interval windows, at the start of the window after (when
+/// the window before is accepted), `run_state(a)` and this loop's own state go to
+/// RUN/checkpoints/flume-<window>.h5; a restart (`resume`) reads this loop's state from it.
+template <class OneStep, class Log, class Save, class Restore, class State>
 void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Output& output, OneStep&& one_step,
-                 double eps, Log&& log, Save&& save, Restore&& restore) {
+                 double eps, Log&& log, Save&& save, Restore&& restore, State&& run_state, cosim::Archive* resume,
+                 const std::string& checkpoints) {
   const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
   coupler::Endpoint ep(segment, coupler::Side::Flume);
   const Numerics& n = fl.config().numerics;
@@ -266,25 +279,46 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
   std::vector<double> rows, p_now, p_got;
   for (const Panel& q : fl.caisson()->panels()) rows.insert(rows.end(), {q.x, q.y, q.nx, q.ny, q.length});
   fl.panel_pressures(p_now);
+  p_got = p_now;
+  std::array<double, 3> vel{0, 0, 0};
+  bool warned = false;
+  long repeated = 0;
+  cosim::CheckpointClock checkpoint{static_cast<std::uint64_t>(c.integer("coupling.checkpoint_interval")), 0};
+  auto loop_state = [&](cosim::Archive& a) {
+    auto in = a.scope("windows");
+    a.io("last_window", last_window), a.io("pressure_got", p_got), a.io("velocity", vel);
+    a.io("warned", warned), a.io("repeated", repeated);
+  };
+  if (resume) {
+    loop_state(*resume);
+    long w = 0;
+    resume->io("window", w);
+    checkpoint.last = std::uint64_t(w);
+  }
   try {
-    ep.publish_panels(rows, proposal(), p_now);
+    // a restart: the coordinator put the exchanged values of the checkpoint into the segment
+    ep.publish_panels(rows, proposal(), resume ? std::vector<double>{} : p_now);
     if (const std::string m = ep.handshake(rows, settings); !m.empty())
       throw cosim::RunError("coupling handshake: " + m);
-    log(fmt::format("coupled through {}: {} panels, {}", segment, rows.size() / 5,
-                    settings.mode == 0 ? "the caisson moves with the DEM" : "the caisson held still (one-way)"));
-    p_got = p_now;
-    std::array<double, 3> vel{0, 0, 0};
+    log(fmt::format("coupled through {}: {} panels, {}{}", segment, rows.size() / 5,
+                    settings.mode == 0 ? "the caisson moves with the DEM" : "the caisson held still (one-way)",
+                    resume ? fmt::format("; continued from {} (window {}, t = {:.9g} s)", resume->path(),
+                                         checkpoint.last, fl.time())
+                           : std::string()));
     std::vector<double> wn;
     // The small-displacement check (as for a prescribed motion): the DEM's caisson against the
     // smallest cell beside it, which the flume's caisson keeps.
     const CaissonSpec& spec = fl.config().caisson;
     double cell_min = INFINITY;
     for (const Panel& q : fl.caisson()->panels()) cell_min = std::min(cell_min, 2 * q.delta);
-    bool warned = false;
     const bool implicit = settings.scheme == 2;
-    long repeated = 0;
     while (auto w = ep.next_window()) {
       const auto t0 = std::chrono::steady_clock::now();
+      if (checkpoint.due(w->seq, w->iteration)) {
+        output.window_rows.release();  // the window before is accepted: its rows are the file's
+        checkpoint.write(checkpoints, "flume", w->seq - 1, c.text_after_overrides(),
+                         [&](cosim::Archive& a) { run_state(a), loop_state(a); });
+      }
       if (implicit && w->iteration == 0) {
         output.window_rows.release();
         save();
@@ -351,6 +385,8 @@ int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
   if (!c.has("flume")) c.fail("flume", "the case has no [flume] section: nothing for the flume to run");
   const bool coupled = !o.attach.empty();
+  cosim::h5::File::Rows keep;
+  const std::unique_ptr<cosim::Archive> resume = cosim::open_restart(kProgram, o.restart, o.attach, keep);
   Config cfg = config_from_case(c);
   if (coupled) take_caisson_motion(c, cfg);
   const auto drawn = coupled ? take_settled_pose(c, cfg) : std::nullopt;
@@ -429,7 +465,7 @@ int run_case(const cosim::RunOptions& o) {
                                                   : 0.0;
   const std::filesystem::path out = o.out;
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  Output output(o.out, c, fl, probe_x, still);
+  Output output(o.out, c, fl, probe_x, still, resume ? &keep : nullptr);
 
   const double dt_fields = c.real("flume.output.fields_interval");
   const double dt_probes = c.real("flume.output.probe_interval");
@@ -470,7 +506,7 @@ int run_case(const cosim::RunOptions& o) {
   const double eps = 1e-9 * std::max(1.0, t_end);
   auto due = [&](double next) { return fl.time() >= next - eps; };
 
-  const double V0 = fl.water_volume();
+  double V0 = fl.water_volume();
   const double cpu0 = cpu_seconds();
   cosim::Progress progress(kProgram, t_end, o.quiet);
   double poisson_s = 0, check_seconds = 0;
@@ -493,14 +529,30 @@ int run_case(const cosim::RunOptions& o) {
   const long poison_step = poison ? std::atol(poison) : -1;
   std::vector<long>& limit_count = tally.limit_count;
   limit_count.assign(fl.limit_names().size(), 0);
+  // What a checkpoint holds beside the flume's state: the loop's counters and clocks, the output's rows.
+  auto run_state = [&](cosim::Archive& a) {
+    fl.checkpoint(a);
+    output.checkpoint(a);
+    auto in = a.scope("run");
+    a.io("steps", steps), a.io("max_iterations", max_iter), a.io("floor_solves", floor_solves);
+    a.io("clipped", clipped), a.io("next_fields", next_fields), a.io("next_probes", next_probes);
+    a.io("next_interface", next_iface), a.io("limit_count", limit_count), a.io("initial_volume", V0);
+    a.io("poisson_seconds", poisson_s), a.io("check_seconds", check_seconds), a.io("checks", checks);
+  };
   // ---- the time loop: step (limit dt, advect VOF, update properties, predict, project, correct), output
-  output.snapshot(fl);
-  output.finish(fl);  // the grid and the first snapshot are on disk before the first step
-  next_fields = dt_fields;
-  output.probes(fl);
-  next_probes = dt_probes;
-  if (!coupled) output.interface(fl);  // coupled: one /interface row per window (run_windows)
-  next_iface = dt_iface;
+  if (resume) {
+    run_state(*resume);  // the rows up to the checkpoint are in the file already
+    if (limit_count.size() != fl.limit_names().size())
+      throw cosim::InputError(o.restart + ": run/limit_count is not of this case's dt limits");
+  } else {
+    output.snapshot(fl);
+    output.finish(fl);  // the grid and the first snapshot are on disk before the first step
+    next_fields = dt_fields;
+    output.probes(fl);
+    next_probes = dt_probes;
+    if (!coupled) output.interface(fl);  // coupled: one /interface row per window (run_windows)
+    next_iface = dt_iface;
+  }
   // One step towards `until` (the run's end, or a coupling window's end), cut at output times.
   auto one_step = [&](double until) {
     cosim::check_interrupt();  // Ctrl-C / SIGTERM: unwind, so flume.h5 is flushed
@@ -562,7 +614,8 @@ int run_case(const cosim::RunOptions& o) {
     tally = saved_tally;
   };
   if (coupled)
-    run_windows(o.attach, c, fl, output, one_step, eps, log, save, restore);
+    run_windows(o.attach, c, fl, output, one_step, eps, log, save, restore, run_state, resume.get(),
+                (std::filesystem::path(o.out).parent_path() / "checkpoints").string());
   else
     while (fl.time() < t_end - eps) one_step(t_end);
   // ----

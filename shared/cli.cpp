@@ -104,6 +104,7 @@ int cli_main(const std::string& program, const std::string& description, int arg
       c->add_flag("--quiet,-q", o.quiet, "No progress line or log, errors only");
       if (s.attach) c->add_option("--attach", o.attach, "Shared-memory segment of a coupled run (set by coupler)");
       if (s.replay) c->add_option("--replay", o.replay, "Replay /interface pressures from a flume.h5 or run.h5");
+      if (!s.restart_help.empty()) c->add_option("--restart", o.restart, s.restart_help);
       if (s.more_options) s.more_options(*c);
       commands.push_back(c);
     }

@@ -29,6 +29,7 @@ namespace cosim::h5 {
 namespace {
 
 [[noreturn]] void h5fail(const std::string& what) { throw RunError("HDF5: " + what); }
+std::string why_not_hdf5(const std::string& path);  // below, with the readers
 
 hid_t check(hid_t id, const std::string& what) {
   if (id < 0) h5fail(what);
@@ -91,10 +92,9 @@ std::string now_iso8601() {
 
 // ---- File ------------------------------------------------------------------------------------
 
-File::File(const std::string& path, const std::string& case_text, double flush_interval_s)
-    : path_(path), interval_(flush_interval_s), last_flush_(std::chrono::steady_clock::now()) {
-  silence();
-  if (auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
+namespace {
+/// The file access list of every writer: metadata reaches the disk only at flush (see the top).
+hid_t writer_access() {
   hid_t fapl = check(H5Pcreate(H5P_FILE_ACCESS), "file access list");
   H5AC_cache_config_t cfg;
   cfg.version = H5AC__CURR_CACHE_CONFIG_VERSION;
@@ -111,6 +111,34 @@ File::File(const std::string& path, const std::string& case_text, double flush_i
   // No lock held on the file while it is written: a running case can be looked at (h5py,
   // tools/plot_run.py) between flushes, which is when the file on disk is whole.
   H5Pset_file_locking(fapl, false, true);
+  return fapl;
+}
+}  // namespace
+
+File::File(const std::string& path, const std::string& case_text, double flush_interval_s)
+    : File(path, case_text, flush_interval_s, nullptr) {}
+
+File::File(const std::string& path, const std::string& case_text, double flush_interval_s, const Rows* keep)
+    : path_(path),
+      interval_(flush_interval_s),
+      last_flush_(std::chrono::steady_clock::now()),
+      resuming_(keep != nullptr),
+      keep_(keep ? *keep : Rows{}) {
+  silence();
+  if (keep) {
+    hid_t fapl = writer_access();
+    id_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    H5Pclose(fapl);
+    if (id_ < 0) throw InputError(fmt::format("{}: cannot reopen to continue the run: {}", path, why_not_hdf5(path)));
+    groups_["/"] = id_;
+    attribute("/", "case", case_text);
+    attribute("/", "version", version());
+    attribute("/", "restarted", now_iso8601());
+    flush();
+    return;
+  }
+  if (auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
+  hid_t fapl = writer_access();
   id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   if (id_ < 0) throw RunError(fmt::format("{}: cannot create the HDF5 file (folder missing or not writable?)", path));
@@ -119,6 +147,12 @@ File::File(const std::string& path, const std::string& case_text, double flush_i
   attribute("/", "version", version());
   attribute("/", "created", now_iso8601());
   flush();
+}
+
+File::Rows File::rows() const {
+  Rows r;
+  for (const auto& s : series_) r[s->group()] = s->rows();
+  return r;
 }
 
 File::~File() {
@@ -234,6 +268,29 @@ Series::Series(File* file, std::string group, std::vector<Column> columns)
     if (row >= 4096 && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
       H5Pset_shuffle(dcpl);
       H5Pset_deflate(dcpl, 1);
+    }
+    if (file_->resuming() && H5Lexists(g, name.c_str(), H5P_DEFAULT) > 0) {
+      // a restart: keep the rows up to the checkpoint, drop the ones after it
+      hid_t ds = check(H5Dopen2(g, name.c_str(), H5P_DEFAULT), group_ + "/" + name);
+      ids_.push_back(ds);
+      std::vector<hsize_t> have(dims.size());
+      {
+        Id old(check(H5Dget_space(ds), "space of " + group_ + "/" + name));
+        if (H5Sget_simple_extent_ndims(old) != int(dims.size()))
+          throw InputError(
+              fmt::format("{}: {}/{} has another shape than this case writes", file_->path(), group_, name));
+        H5Sget_simple_extent_dims(old, have.data(), nullptr);
+      }
+      const std::uint64_t keep = file_->keep(group_);
+      if (have[0] < keep)
+        throw InputError(
+            fmt::format("{}: {}/{} has {} rows, the checkpoint counts {}: the file lost rows written "
+                        "before the checkpoint",
+                        file_->path(), group_, name, have[0], keep));
+      have[0] = keep;
+      check(H5Dset_extent(ds, have.data()), "cut " + group_ + "/" + name);
+      written_ = keep;
+      return row;
     }
     if (H5Lexists(g, name.c_str(), H5P_DEFAULT) > 0) h5fail(fmt::format("{}/{} written twice", group_, name));
     hid_t ds =

@@ -43,6 +43,7 @@
 // about sqrt(g/h) for all three): the flume's mass balance must not rely on it.
 // Units: m, s. No allocation: the state is two numbers and the last error.
 #pragma once
+#include <array>
 
 #include <complex>
 
@@ -79,6 +80,9 @@ class ActiveAbsorber {
   /// advancing the state (it is affine in eta_R: a caller may solve an implicit coupling with it).
   double peek(double dt, double eta_error) const;
   void reset();
+  /// The filter's state (x1, x2, e): what evolves, for a repeated coupling window and a checkpoint.
+  std::array<double, 3> filter_state() const { return {x1_, x2_, e_}; }
+  void set_filter_state(const std::array<double, 3>& s) { x1_ = s[0], x2_ = s[1], e_ = s[2]; }
 
   /// The filter's frequency response G(i omega) (m/s per m of eta_R), continuous time.
   std::complex<double> gain(double omega) const;

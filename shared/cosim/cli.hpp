@@ -20,8 +20,9 @@ struct RunOptions {
   std::string out;                     // output file or folder
   std::vector<std::string> overrides;  // --set KEY=VALUE
   bool quiet = false;
-  std::string attach;  // --attach SEGMENT (coupled run)
-  std::string replay;  // --replay FILE.h5 (dem)
+  std::string attach;   // --attach SEGMENT (coupled run)
+  std::string replay;   // --replay FILE.h5 (dem)
+  std::string restart;  // --restart: a checkpoint file (flume, dem: set by coupler) or a RUN/ folder (coupler)
 };
 
 /// A subcommand of an executable. `run`-like subcommands take a CASE file and the common options.
@@ -37,6 +38,7 @@ struct Subcommand {
   std::function<void(CLI::App&)> more_options{};
   std::string positional = "CASE", positional_help = "Case file (TOML)";
   std::string set_help = "Override a case key: --set flume.grid.refine=2 (repeatable)";
+  std::string restart_help{};  // accepts --restart (described so) when not empty
 };
 
 /// Parse the command line and dispatch; adds `schema [--markdown]` and `--help-keys`. Returns the

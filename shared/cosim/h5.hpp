@@ -69,6 +69,16 @@ class File {
  public:
   /// Create (truncate) `path` and write the root attributes `case`, `version`, `created`.
   File(const std::string& path, const std::string& case_text, double flush_interval_s = 5.0);
+  /// Rows of each series group ("/fields" -> rows), as a checkpoint records them.
+  using Rows = std::map<std::string, std::uint64_t>;
+  /// Continue `path`, written by an earlier run (a restart from a checkpoint): each series() keeps
+  /// the first `keep[group]` rows of its group, dropping the rows written after the checkpoint,
+  /// and appends after them; fixed datasets and attributes are written over. A series with fewer
+  /// rows on disk than `keep` says (the file lost rows the checkpoint counts) is an input error.
+  /// keep == nullptr: create, as the constructor above.
+  File(const std::string& path, const std::string& case_text, double flush_interval_s, const Rows* keep);
+  /// Rows of every series, written or pending (flush() first for a checkpoint).
+  Rows rows() const;
   ~File();
   File(const File&) = delete;
   File& operator=(const File&) = delete;
@@ -97,6 +107,11 @@ class File {
 
   // for Series
   std::int64_t id() const { return id_; }
+  bool resuming() const { return resuming_; }
+  std::uint64_t keep(const std::string& group) const {
+    auto it = keep_.find(group);
+    return it == keep_.end() ? 0 : it->second;
+  }
   std::int64_t ensure_group(const std::string& path);
 
  private:
@@ -107,6 +122,8 @@ class File {
   double interval_;
   bool held_ = false;
   std::chrono::steady_clock::time_point last_flush_;
+  bool resuming_ = false;
+  Rows keep_;
 };
 
 /// The rows of a computation that may be repeated (File::hold) and the snapshot times a writer

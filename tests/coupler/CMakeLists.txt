@@ -32,3 +32,9 @@ cosim_add_test(NAME test_study SOURCES test_study.cpp LIBS coupler_study LABELS 
 target_include_directories(test_study PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_study PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_study coupler flume)
+
+# Checkpoints and `coupler run --restart`: a killed and a terminated run continued to the same bits.
+cosim_add_test(NAME test_coupled_restart SOURCES test_coupled_restart.cpp LIBS cosim_shared LABELS quick TIMEOUT 900)
+target_include_directories(test_coupled_restart PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
+target_compile_definitions(test_coupled_restart PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_coupled_restart coupler flume dem)

@@ -1,0 +1,59 @@
+// The flume's state in a checkpoint file (Flume::checkpoint): what Flume::save_state keeps for a
+// repeated coupling window, to and from HDF5 datasets. What a step rebuilds before reading it is
+// left out, as there; a flume constructed from the same case then takes this state and steps on
+// to the last bit (test_coupled_restart).
+#include <fmt/format.h>
+
+#include "cosim/checkpoint.hpp"
+#include "cosim/errors.hpp"
+#include "flume.hpp"
+
+namespace flume {
+
+namespace {
+/// An array whose size the case fixes (cells, faces, a side's faces): a checkpoint of another
+/// grid is refused, naming the array.
+void io_sized(cosim::Archive& a, const std::string& name, std::vector<double>& v) {
+  const std::size_t n = v.size();
+  a.io(name, v);
+  if (!a.writing() && v.size() != n)
+    throw cosim::InputError(
+        fmt::format("{}: flume/{} holds {} values, this case's flume has {} (a checkpoint of "
+                    "another case or grid?)",
+                    a.path(), name, v.size(), n));
+}
+}  // namespace
+
+void Flume::checkpoint(cosim::Archive& a) {
+  auto in = a.scope("flume");
+  using Named = std::pair<const char*, std::vector<double>*>;
+  for (auto [name, v] :
+       {Named{"F", &f_.F}, Named{"p", &f_.p}, Named{"rho", &f_.rho}, Named{"mu", &f_.mu}, Named{"nut", &f_.nut},
+        Named{"u", &f_.u}, Named{"v", &f_.v}, Named{"rho_u", &f_.rho_u}, Named{"rho_v", &f_.rho_v}})
+    io_sized(a, name, *v);
+  a.io("t", t_), a.io("dt_prev", dt_prev_), a.io("next_stop", next_stop_), a.io("first", first_);
+  a.io("inflow_total", inflow_total_), a.io("source_total", source_total_);
+  a.io("divergence_total", divergence_total_), a.io("overtopping_total", overtopping_total_);
+  a.io("caisson_velocity", caisson_vel_), a.io("caisson_acceleration", caisson_acc_);
+  a.io("source_cells", src_cell_), a.io("source_rates", src_rate_);
+  {
+    auto log = a.scope("last_step");
+    StepLog& s = log_;
+    a.io("step", s.step), a.io("t", s.t), a.io("dt", s.dt), a.io("volume", s.volume);
+    a.io("max_courant", s.max_courant), a.io("poisson_iterations", s.poisson_iterations);
+    a.io("poisson_residual", s.poisson_residual), a.io("poisson_seconds", s.poisson_seconds);
+    a.io("poisson_at_floor", s.poisson_at_floor), a.io("poisson_floor", s.poisson_floor);
+    a.io("wall_seconds", s.wall_seconds), a.io("vof_clipped", s.vof_clipped), a.io("inflow", s.inflow);
+    a.io("source", s.source), a.io("divergence", s.divergence), a.io("overtopping", s.overtopping);
+    a.io("limit", s.limit);
+  }
+  static const char* kSide[4] = {"left", "right", "bottom", "top"};
+  for (int k = 0; k < 4; ++k) {
+    std::vector<double> s = sides_[k]->state();
+    io_sized(a, fmt::format("sides/{}", kSide[k]), s);
+    if (!a.writing()) sides_[k]->set_state(s);
+  }
+  courant_rate_ = -1;
+}
+
+}  // namespace flume
