@@ -207,7 +207,13 @@ Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir)
 
 int run_case(const cosim::RunOptions& o) {
   const cosim::Case c = cosim::load_case(o.case_file, o.overrides);
-  if (!c.has("flume") || !c.has("dem") || !c.has("flume.caisson")) return run_side_by_side(c, o);
+  const bool coupled = c.has("flume") && c.has("dem") && c.has("flume.caisson");
+  if (!coupled && !o.restart.empty())
+    throw cosim::InputError(
+        fmt::format("coupler run --restart {}: {} is not a coupled case (no [flume], [dem] or "
+                    "[flume.caisson]): only coupled runs write checkpoints",
+                    o.restart, o.case_file));
+  if (!coupled) return run_side_by_side(c, o);
   const Endpoint::Settings settings = settings_from_case(c);
   const double t_end = c.real("run.end_time"), heartbeat = c.real("coupling.heartbeat_timeout");
   if (!o.restart.empty() && o.out != "run" && std::filesystem::path(o.out) != std::filesystem::path(o.restart))
