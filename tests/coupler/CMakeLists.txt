@@ -42,3 +42,9 @@ add_dependencies(test_study coupler flume)
 
 # The start-up estimate of the caisson's horizontal added mass (REFERENCES.md 4.2) on the shipped cases.
 cosim_add_test(NAME test_coupler_added_mass SOURCES test_added_mass.cpp LIBS coupler_core LABELS unit TIMEOUT 60)
+
+# Checkpoints and `coupler run --restart`: a killed and a terminated run continued to the same bits.
+cosim_add_test(NAME test_coupled_restart SOURCES test_coupled_restart.cpp LIBS cosim_shared LABELS quick TIMEOUT 900)
+target_include_directories(test_coupled_restart PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
+target_compile_definitions(test_coupled_restart PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
+add_dependencies(test_coupled_restart coupler flume dem)
