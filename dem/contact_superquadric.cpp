@@ -39,26 +39,24 @@ inline bool by_class(double n, F f) {
   return f(std::integral_constant<int, 0>{});
 }
 
-/// An upper bound of the support function h(u) = max over the shape of u . p for a unit u in
-/// the shape's frame: h = ||(a u_x, b u_y)||_m, m = n / (n - 1) >= 1, is at most the 1-norm
-/// a |u_x| + b |u_y| (the bounding box's support): no transcendental function, and a separating
-/// axis by it is one by the shape.
-inline double support_bound(const Shape& s, double ux, double uy) { return s.a * std::abs(ux) + s.b * std::abs(uy); }
+/// An upper bound of the support function h(v) = max over the shape of v . p in the shape's
+/// frame: h = ||(a v_x, b v_y)||_m, m = n / (n - 1) >= 1, is at most the 1-norm
+/// a |v_x| + b |v_y| (the bounding box's support): no transcendental function, and a separating
+/// axis by it is one by the shape. Homogeneous of degree 1 in v: v need not be a unit vector.
+inline double support_bound(const Shape& s, double vx, double vy) { return s.a * std::abs(vx) + s.b * std::abs(vy); }
 
 template <int Ni, int Nj>
 bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                     double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
                     sq::SearchCounters& count) {
-  // separating axis along the line of the centres
-  const double dx = xj - xi, dy = yj - yi, d = std::sqrt(dx * dx + dy * dy);
-  if (d > 0) {
-    const double ux = dx / d, uy = dy / d;
-    const double hi = support_bound(si, ci * ux + s_i * uy, -s_i * ux + ci * uy);
-    const double hj = support_bound(sj, cj * ux + s_j * uy, -s_j * ux + cj * uy);
-    if (hi + hj < d) {
-      w_i = w_j = sq::WarmStart{};  // not followed while apart
-      return false;
-    }
+  // separating axis along the line of the centres, D = x_j - x_i = d u: h_i(u) + h_j(-u) < d,
+  // times d (the bounds are homogeneous): no root and no division
+  const double dx = xj - xi, dy = yj - yi;
+  const double hi = support_bound(si, ci * dx + s_i * dy, -s_i * dx + ci * dy);
+  const double hj = support_bound(sj, cj * dx + s_j * dy, -s_j * dx + cj * dy);
+  if (hi + hj < dx * dx + dy * dy) {
+    w_i = w_j = sq::WarmStart{};  // not followed while apart
+    return false;
   }
   return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count);
 }
@@ -105,15 +103,24 @@ inline void apply(Context& c, int i, int j, int mat_j, const ContactGeometry& g,
   p.fx[i] += Fx, p.fy[i] += Fy, p.torque[i] += rix * Fy - riy * Fx;
   if (j >= 0) p.fx[j] -= Fx, p.fy[j] -= Fy, p.torque[j] -= rjx * Fy - rjy * Fx;
   ++c.stats.contacts;
-  c.stats.max_overlap_ratio = std::max(c.stats.max_overlap_ratio, g.delta / (2.0 * size));
+  if (g.delta > 2.0 * size * c.stats.max_overlap_ratio)  // the division only for a new largest
+    c.stats.max_overlap_ratio = std::max(c.stats.max_overlap_ratio, g.delta / (2.0 * size));
 }
 
 /// What the superquadric kernels read: the particles, their shapes, cos and sin of their angles.
 struct View {
   const Particles& p;
   const SuperquadricShapes& S;
-  const double *cs, *sn;
-  explicit View(const Context& c) : p(c.p), S(c.p.shapes), cs(c.scratch.sq_cos.data()), sn(c.scratch.sq_sin.data()) {}
+  const double *cs, *sn, *ia, *ib;
+  explicit View(const Context& c)
+      : p(c.p),
+        S(c.p.shapes),
+        cs(c.scratch.sq_cos.data()),
+        sn(c.scratch.sq_sin.data()),
+        ia(c.scratch.sq_ia.data()),
+        ib(c.scratch.sq_ib.data()) {}
+  /// The shape of the superquadric k, with the step's inverses of its half-axes.
+  Shape shape(std::size_t k) const { return Shape{S.a[k], S.b[k], S.n[k], ia[k], ib[k]}; }
 };
 
 void add_counts(Context& c, const sq::SearchCounters& n) {
@@ -133,7 +140,9 @@ void superquadric_orientations(Context& c) {
     t.sq_theta_ref.assign(S.size(), std::numeric_limits<double>::quiet_NaN());
     t.sq_cos_ref.resize(S.size()), t.sq_sin_ref.resize(S.size());
     t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
+    t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size());
   }
+  for (std::size_t k = 0; k < S.size(); ++k) t.sq_ia[k] = 1.0 / S.a[k], t.sq_ib[k] = 1.0 / S.b[k];
   for (std::size_t k = 0; k < S.size(); ++k) {
     const double th = p.theta[static_cast<std::size_t>(S.particle[k])], d = th - t.sq_theta_ref[k];
     if (!(std::abs(d) < 2e-2)) {
@@ -162,7 +171,7 @@ void sq_sq(Context& c) {
       continue;
     }
     const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
-    const Shape si{S.a[a], S.b[a], S.n[a]}, sj{S.a[b], S.b[b], S.n[b]};
+    const Shape si = v.shape(a), sj = v.shape(b);
     ContactGeometry g;
     if (!sq_sq_dispatch(3 * class_index(si.n) + class_index(sj.n), si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j],
                         cs[b], sn[b], L.start_i[k], L.start_j[k], g, count)) {
@@ -192,12 +201,13 @@ void sq_disc(Context& c) {
       continue;
     }
     const auto a = static_cast<std::size_t>(S.of_particle[i]);
-    const Shape si{S.a[a], S.b[a], S.n[a]};
+    const Shape si = v.shape(a);
     const double R = p.radius[j];
     ContactGeometry g;
     const bool closed = by_class(si.n, [&](auto N) {
-      const double d = std::sqrt(d2), ux = dx / d, uy = dy / d;  // separating axis: h_i(u) + R < d
-      if (d > 0 && support_bound(si, cs[a] * ux + sn[a] * uy, -sn[a] * ux + cs[a] * uy) + R < d) {
+      // separating axis: h_i(u) + R < d, times d (support_bound is homogeneous): no division
+      const double d = std::sqrt(d2);
+      if (d > 0 && support_bound(si, cs[a] * dx + sn[a] * dy, -sn[a] * dx + cs[a] * dy) + R * d < d2) {
         L.start_i[k] = sq::WarmStart{};
         return false;
       }
@@ -231,7 +241,7 @@ void sq_segment(Context& c) {
     }
     const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
     const auto a = static_cast<std::size_t>(S.of_particle[i]);
-    const Shape si{S.a[a], S.b[a], S.n[a]};
+    const Shape si = v.shape(a);
     ContactGeometry g;
     const bool closed = by_class(
         si.n, [&](auto N) { return sq::contact_sq_wall<N>(si, p.x[i], p.y[i], cs[a], sn[a], qx, qy, nx, ny, g); });

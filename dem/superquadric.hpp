@@ -46,6 +46,8 @@ struct Shape {
   double a, b, n;  // half-axes (m), exponent (-)
   double ia, ib;   // 1/a, 1/b (1/m): the hot loops multiply
   Shape(double a_, double b_, double n_) : a(a_), b(b_), n(n_), ia(1.0 / a_), ib(1.0 / b_) {}
+  /// With the inverses already at hand (a kernel's per-step arrays): no division.
+  Shape(double a_, double b_, double n_, double ia_, double ib_) : a(a_), b(b_), n(n_), ia(ia_), ib(ib_) {}
 };
 
 /// Area (m^2) of the shape (REFERENCES 6.4).
@@ -79,6 +81,14 @@ inline double bounding_radius(double a, double b, double n) {
 
 /// Exponent classes with a fast path in integer powers: 2 (an ellipse), 4; 0 is any n (std::pow).
 inline int exponent_class(double n) { return n == 2.0 ? 2 : n == 4.0 ? 4 : 0; }
+
+/// The exponent of the class N: a compile-time constant for 2 and 4 (so that n (n - 1), 1/n fold).
+template <int N>
+inline double exponent(const Shape& s) {
+  if constexpr (N == 2) return 2.0;
+  if constexpr (N == 4) return 4.0;
+  return s.n;
+}
 
 // Powers of v >= 0 for the exponent class N.
 template <int N>
@@ -133,16 +143,25 @@ inline void surface(const Shape& s, double c, double sn, double& x, double& y) {
 }
 
 /// Outward unit normal (27) at the surface point (x, y), and the curvature radius (26), capped.
+/// The gradient and Hessian are taken without their common factor n (the normal and the radius
+/// are homogeneous of degree 0 in them); one square root and one division.
 template <int N>
 inline double normal_and_radius(const Shape& s, double x, double y, double& nx, double& ny) {
-  const double n = s.n, X = std::abs(x) * s.ia, Y = std::abs(y) * s.ib;
-  const double gx = std::copysign(n * s.ia * pow_n1<N>(X, n), x), gy = std::copysign(n * s.ib * pow_n1<N>(Y, n), y);
-  const double hxx = n * (n - 1.0) * s.ia * s.ia * pow_n2<N>(X, n), hyy = n * (n - 1.0) * s.ib * s.ib * pow_n2<N>(Y, n);
+  const double n = exponent<N>(s), X = std::abs(x) * s.ia, Y = std::abs(y) * s.ib;
+  const double X2 = pow_n2<N>(X, n), Y2 = pow_n2<N>(Y, n);
+  const double gx = std::copysign(s.ia * X2 * X, x), gy = std::copysign(s.ib * Y2 * Y, y);
+  const double hxx = (n - 1.0) * s.ia * s.ia * X2, hyy = (n - 1.0) * s.ib * s.ib * Y2;
   const double g2 = gx * gx + gy * gy, g = std::sqrt(g2);
-  nx = gx / g, ny = gy / g;
   const double k = gy * gy * hxx + gx * gx * hyy, g3 = g2 * g;  // curvature = k / g^3
   const double cap = kRhoCap * std::max(s.a, s.b);
-  return k * cap > g3 ? g3 / k : cap;
+  if (k * cap > g3) {
+    const double t = 1.0 / (g * k);  // 1/g = k t, g^3/k = g^4 t
+    nx = gx * (k * t), ny = gy * (k * t);
+    return g2 * g2 * t;
+  }
+  const double ig = 1.0 / g;
+  nx = gx * ig, ny = gy * ig;
+  return cap;
 }
 
 /// The support point: the surface point whose outward normal is the unit vector (ux, uy),
@@ -158,8 +177,11 @@ inline void support(const Shape& s, double ux, double uy, double& x, double& y) 
 
 /// The warm start of a contact-point search: the unit direction (cos phi, sin phi) of the last
 /// contact point's surface parameter (polar or, for n = 2, eccentric angle); c = NaN: none.
+/// r: the polar radius r(phi) there when known (n = 4), the first guess of the root S^(-1/n)
+/// (surface_derivatives); NaN: none.
 struct WarmStart {
   double c = std::numeric_limits<double>::quiet_NaN(), s = 0.0;
+  double r = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A rigid map of i's frame into j's: q = R(c, s) p + (tx, ty).
@@ -188,43 +210,69 @@ inline double depth_at(const Shape& si, const Shape& sj, const Frame& f, double 
 ///   S'' = n (n-1) (|A|^(n-2) A'^2 + |B|^(n-2) B'^2) - n S,
 ///   (ln r)' = -S'/(n S), (ln r)'' = -(S'' S - S'^2)/(n S^2), r' = r (ln r)', r'' = r ((ln r)'' + (ln r)'^2),
 ///   p' = r' u + r u_perp, p'' = r'' u + 2 r' u_perp - r u  (u_perp = (-sn, c)).
-/// Eccentric angle (N = 2): p = (a c, b sn), p' = (-a sn, b c), p'' = -p.
+/// Eccentric angle (N = 2): p = (a c, b sn), p' = (-a sn, b c), p'' = -p (r, r', r'' unused).
+/// r0: a guess of r (N = 4; NaN: none). With e = 1 - r0^4 S below 1e-5, r = r0 (1 - e)^(-1/4) =
+/// r0 (1 + e/4 + 5 e^2/32), its error below e^3/8 (1e-16), and 1/S = r^4: no root, no division.
+/// The warm searches' guesses are the last step's radius along the same direction (e ~ 1e-13).
+struct SurfaceJet {
+  double p[2], d1[2], d2[2];
+  double r, r1, r2;  // polar parameter: r(phi) and its two derivatives
+};
 template <int N>
-inline void surface_derivatives(const Shape& s, double c, double sn, double p[2], double d1[2], double d2[2]) {
+inline void surface_derivatives(const Shape& s, double c, double sn, SurfaceJet& J,
+                                double r0 = std::numeric_limits<double>::quiet_NaN()) {
   if constexpr (N == 2) {
-    p[0] = s.a * c, p[1] = s.b * sn, d1[0] = -s.a * sn, d1[1] = s.b * c, d2[0] = -p[0], d2[1] = -p[1];
+    J.p[0] = s.a * c, J.p[1] = s.b * sn, J.d1[0] = -s.a * sn, J.d1[1] = s.b * c, J.d2[0] = -J.p[0], J.d2[1] = -J.p[1];
+    J.r = J.r1 = J.r2 = 0.0;
   } else {
-    const double n = s.n, X = std::abs(c) * s.ia, Y = std::abs(sn) * s.ib;
+    const double n = exponent<N>(s), X = std::abs(c) * s.ia, Y = std::abs(sn) * s.ib;
     const double x2 = pow_n2<N>(X, n), y2 = pow_n2<N>(Y, n), x1 = x2 * X, y1 = y2 * Y;
-    const double S = x1 * X + y1 * Y, iS = 1.0 / S, r = root_n<N>(iS, n);  // one division
-    const double Ad = -sn * s.ia, Bd = c * s.ib;                           // A', B'
-    const double S1 = n * (std::copysign(x1, c) * Ad + std::copysign(y1, sn) * Bd);
-    const double S2 = n * (n - 1.0) * (x2 * Ad * Ad + y2 * Bd * Bd) - n * S;
-    const double in = 1.0 / n, e1 = S1 * iS, L1 = -e1 * in, L2 = -(S2 * iS - e1 * e1) * in;
+    const double S = x1 * X + y1 * Y;
+    double r, iS;
+    const double r02 = r0 * r0, e = 1.0 - r02 * r02 * S;
+    if (N == 4 && std::abs(e) < 1e-5) {
+      r = r0 * (1.0 + e * (0.25 + e * (5.0 / 32.0)));
+      iS = (r * r) * (r * r);
+    } else {
+      iS = 1.0 / S, r = root_n<N>(iS, n);  // one division
+    }
+    const double Ad = -sn * s.ia, Bd = c * s.ib;  // A', B'
+    // S'/n and S''/n: the factor n of S', S'' cancels in (ln r)', (ln r)''
+    const double S1 = std::copysign(x1, c) * Ad + std::copysign(y1, sn) * Bd;
+    const double S2 = (n - 1.0) * (x2 * Ad * Ad + y2 * Bd * Bd) - S;
+    const double e1 = S1 * iS, L1 = -e1, L2 = -(S2 * iS - n * e1 * e1);
     const double r1 = r * L1, r2 = r * (L2 + L1 * L1);
-    p[0] = r * c, p[1] = r * sn;
-    d1[0] = r1 * c - r * sn, d1[1] = r1 * sn + r * c;
-    d2[0] = r2 * c - 2.0 * r1 * sn - r * c, d2[1] = r2 * sn + 2.0 * r1 * c - r * sn;
+    J.r = r, J.r1 = r1, J.r2 = r2;
+    J.p[0] = r * c, J.p[1] = r * sn;
+    J.d1[0] = r1 * c - r * sn, J.d1[1] = r1 * sn + r * c;
+    J.d2[0] = r2 * c - 2.0 * r1 * sn - r * c, J.d2[1] = r2 * sn + 2.0 * r1 * c - r * sn;
   }
 }
 
 /// g = F_j at i's surface point of the parameter (c, sn), and dg/dphi, d2g/dphi2:
 ///   g' = grad F . q',  g'' = q'^T H q' + grad F . q''  (q = R p + t in j's frame; H diagonal).
+/// J: i's surface point and its derivatives there.
 template <int Ni, int Nj>
 inline double depth_derivatives(const Shape& si, const Shape& sj, const Frame& f, double c, double sn, double& g1,
-                                double& g2) {
-  double p[2], d1[2], d2[2];
-  surface_derivatives<Ni>(si, c, sn, p, d1, d2);
+                                double& g2, SurfaceJet& J, double r0 = std::numeric_limits<double>::quiet_NaN()) {
+  surface_derivatives<Ni>(si, c, sn, J, r0);
+  const double *p = J.p, *d1 = J.d1, *d2 = J.d2;
   const double qx = f.c * p[0] - f.s * p[1] + f.tx, qy = f.s * p[0] + f.c * p[1] + f.ty;
   const double q1x = f.c * d1[0] - f.s * d1[1], q1y = f.s * d1[0] + f.c * d1[1];
   const double q2x = f.c * d2[0] - f.s * d2[1], q2y = f.s * d2[0] + f.c * d2[1];
-  const double n = sj.n, U = std::abs(qx) * sj.ia, V = std::abs(qy) * sj.ib;
+  const double n = exponent<Nj>(sj), U = std::abs(qx) * sj.ia, V = std::abs(qy) * sj.ib;
   const double u2 = pow_n2<Nj>(U, n), v2 = pow_n2<Nj>(V, n), u1 = u2 * U, v1 = v2 * V;
   const double Fx = std::copysign(n * sj.ia * u1, qx), Fy = std::copysign(n * sj.ib * v1, qy);
   const double Hxx = n * (n - 1.0) * sj.ia * sj.ia * u2, Hyy = n * (n - 1.0) * sj.ib * sj.ib * v2;
   g1 = Fx * q1x + Fy * q1y;
   g2 = Hxx * q1x * q1x + Hyy * q1y * q1y + Fx * q2x + Fy * q2y;
   return u1 * U + v1 * V - 1.0;
+}
+template <int Ni, int Nj>
+inline double depth_derivatives(const Shape& si, const Shape& sj, const Frame& f, double c, double sn, double& g1,
+                                double& g2) {
+  SurfaceJet J;
+  return depth_derivatives<Ni, Nj>(si, sj, f, c, sn, g1, g2, J);
 }
 
 /// Search statistics (for the bench and the tests): calls, Newton iterations, fallbacks.
@@ -285,8 +333,13 @@ inline const Circle64& circle64() {
 /// g is below 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the overlap is
 /// not). Not converged in 12 iterations, or a concave g on the way: the fallback samples 64 points and refines the best
 /// bracket by golden section.
+/// `p` returns the surface point of w in i's frame: after a last step s taken without evaluating,
+/// for N = 4 the radius from the evaluated one by its Taylor series, r + s r' + s^2 r''/2 (error
+/// below s^3 r'''/6, 2e-13 r''' for s < 1e-4 rad, 1e-14 m on a 1 cm stone: no root, no division);
+/// for N = 2 (a c, b s) exactly; for any other n by surface().
 template <int Ni, int Nj>
-double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, SearchCounters* count = nullptr) {
+double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, double p[2],
+               SearchCounters* count = nullptr) {
   auto g_at = [&](double t) { return depth_at<Ni, Nj>(si, sj, f, std::cos(t), std::sin(t)); };
   const detail::Circle64& circle = detail::circle64();
   auto sample = [&](int stride) {  // the best of 64 / stride samples: its index
@@ -297,25 +350,35 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, S
     return best;
   };
   if (count) ++count->calls;
-  double c = w.c, sn = w.s;
+  double c = w.c, sn = w.s, r0 = w.r;  // r0: the guess of the polar radius at (c, sn)
   if (!std::isfinite(c)) {
     if (count) ++count->cold;
     const int k = sample(2);
-    c = circle.c[k], sn = circle.s[k];
+    c = circle.c[k], sn = circle.s[k], r0 = std::numeric_limits<double>::quiet_NaN();
   }
   for (int it = 0; it < 12; ++it) {
     if (count) ++count->iterations;
     double d1, d2;
-    const double g0 = depth_derivatives<Ni, Nj>(si, sj, f, c, sn, d1, d2);
+    SurfaceJet J;
+    const double g0 = depth_derivatives<Ni, Nj>(si, sj, f, c, sn, d1, d2, J, r0);
     if (!(d2 > 0.0)) break;
     const double step = std::clamp(-d1 / d2, -0.25, 0.25);
     if (0.5 * std::abs(d1 * step) < 1e-14) {  // flat: stay
-      w = {c, sn};
+      w = {c, sn, J.r};
+      p[0] = J.p[0], p[1] = J.p[1];
       return g0;
     }
     detail::turn(c, sn, step);
+    r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);  // N = 4: r at the new direction, to order step^3
     if (std::abs(step) < 1e-4) {
-      w = {c, sn};
+      w = {c, sn, r0};
+      if constexpr (Ni == 2) {
+        p[0] = si.a * c, p[1] = si.b * sn;
+      } else if constexpr (Ni == 4) {
+        p[0] = r0 * c, p[1] = r0 * sn;
+      } else {
+        surface<Ni>(si, c, sn, p[0], p[1]);
+      }
       return g0 + 0.5 * d1 * step;  // the quadratic's minimum
     }
   }
@@ -323,7 +386,19 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, S
   const double dt = 2.0 * std::numbers::pi / 64, best = dt * sample(1);
   const double phi = detail::golden(g_at, best - dt, best + dt);
   w = {std::cos(phi), std::sin(phi)};
+  surface<Ni>(si, w.c, w.s, p[0], p[1]);
+  if constexpr (Ni == 4) w.r = std::hypot(p[0], p[1]);
   return g_at(phi);
+}
+
+/// (dx, dy) / d, d = |(dx, dy)| (one division); (1, 0) when d = 0.
+inline void unit_or_x(double dx, double dy, double d, double& ux, double& uy) {
+  if (d > 0) {
+    const double id = 1.0 / d;
+    ux = dx * id, uy = dy * id;
+  } else {
+    ux = 1.0, uy = 0.0;
+  }
 }
 
 /// A closed contact's geometry in the world frame.
@@ -344,29 +419,28 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
                    double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
                    SearchCounters* count = nullptr) {
   const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
-  if (deepest<Ni, Nj>(si, sj, fij, w_i, count) >= 0.0) {
+  double pi[2], pj[2];  // the contact points in their particles' frames
+  if (deepest<Ni, Nj>(si, sj, fij, w_i, pi, count) >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
     return false;
   }
   const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
   // Two convex shapes that overlap each have a point inside the other: a warm start that ends
   // outside followed a minimum that is no longer the deepest; search again from samples.
-  if (deepest<Nj, Ni>(sj, si, fji, w_j, count) >= 0.0) {
+  if (deepest<Nj, Ni>(sj, si, fji, w_j, pj, count) >= 0.0) {
     w_j = WarmStart{};
-    deepest<Nj, Ni>(sj, si, fji, w_j, count);
+    deepest<Nj, Ni>(sj, si, fji, w_j, pj, count);
   }
-  double px, py, nx, ny;
-  surface<Ni>(si, w_i.c, w_i.s, px, py);
-  g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);
-  g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;
+  double nx, ny;
+  g.rho_i = normal_and_radius<Ni>(si, pi[0], pi[1], nx, ny);
+  g.pix = xi + ci * pi[0] - s_i * pi[1], g.piy = yi + s_i * pi[0] + ci * pi[1];
   const double cix = g.pix - g.rho_i * (ci * nx - s_i * ny), ciy = g.piy - g.rho_i * (s_i * nx + ci * ny);
-  surface<Nj>(sj, w_j.c, w_j.s, px, py);
-  g.rho_j = normal_and_radius<Nj>(sj, px, py, nx, ny);
-  g.pjx = xj + cj * px - s_j * py, g.pjy = yj + s_j * px + cj * py;
+  g.rho_j = normal_and_radius<Nj>(sj, pj[0], pj[1], nx, ny);
+  g.pjx = xj + cj * pj[0] - s_j * pj[1], g.pjy = yj + s_j * pj[0] + cj * pj[1];
   const double cjx = g.pjx - g.rho_j * (cj * nx - s_j * ny), cjy = g.pjy - g.rho_j * (s_j * nx + cj * ny);
   const double dx = cjx - cix, dy = cjy - ciy, d = std::sqrt(dx * dx + dy * dy);
   g.delta = g.rho_i + g.rho_j - d;
-  g.nx = d > 0 ? dx / d : 1.0, g.ny = d > 0 ? dy / d : 0.0;
+  unit_or_x(dx, dy, d, g.nx, g.ny);
   g.mx = 0.5 * (g.pix + g.pjx), g.my = 0.5 * (g.piy + g.pjy);
   return true;
 }
@@ -376,18 +450,19 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
 template <int Ni>
 bool contact_sq_disc(const Shape& si, double xi, double yi, double ci, double s_i, double xj, double yj, double R,
                      WarmStart& w_i, ContactGeometry& g, SearchCounters* count = nullptr) {
-  const Shape disc{R, R, 2.0};
+  const double iR = 1.0 / R;
+  const Shape disc{R, R, 2.0, iR, iR};
   const Frame f = relative_frame(xi, yi, ci, s_i, xj, yj, 1.0, 0.0);
-  if (deepest<Ni, 2>(si, disc, f, w_i, count) >= 0.0) return false;
-  double px, py, nx, ny;
-  surface<Ni>(si, w_i.c, w_i.s, px, py);
-  g.rho_i = normal_and_radius<Ni>(si, px, py, nx, ny);
+  double p[2];
+  if (deepest<Ni, 2>(si, disc, f, w_i, p, count) >= 0.0) return false;
+  double nx, ny;
+  g.rho_i = normal_and_radius<Ni>(si, p[0], p[1], nx, ny);
   g.rho_j = R;
-  g.pix = xi + ci * px - s_i * py, g.piy = yi + s_i * px + ci * py;
+  g.pix = xi + ci * p[0] - s_i * p[1], g.piy = yi + s_i * p[0] + ci * p[1];
   const double cix = g.pix - g.rho_i * (ci * nx - s_i * ny), ciy = g.piy - g.rho_i * (s_i * nx + ci * ny);
   const double dx = xj - cix, dy = yj - ciy, d = std::sqrt(dx * dx + dy * dy);
   g.delta = g.rho_i + R - d;
-  g.nx = d > 0 ? dx / d : 1.0, g.ny = d > 0 ? dy / d : 0.0;
+  unit_or_x(dx, dy, d, g.nx, g.ny);
   g.pjx = xj - R * g.nx, g.pjy = yj - R * g.ny;
   g.mx = 0.5 * (g.pix + g.pjx), g.my = 0.5 * (g.piy + g.pjy);
   return true;
