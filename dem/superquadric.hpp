@@ -28,6 +28,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace dem::sq {
 
@@ -401,6 +404,110 @@ inline void unit_or_x(double dx, double dy, double d, double& ux, double& uy) {
   }
 }
 
+namespace detail {
+/// The end of one Newton iteration of deepest() from the evaluation (g0, d1, d2, J) at (c, sn):
+/// true when deepest() would return after it (a flat minimum, or a step below 1e-4 rad taken),
+/// with w, p and the returned potential g set exactly as deepest() sets them.
+template <int N>
+inline bool newton_done(const Shape& s, double c, double sn, double g0, double d1, double d2, const SurfaceJet& J,
+                        WarmStart& w, double p[2], double& g) {
+  if (!(d2 > 0.0)) return false;
+  const double step = std::clamp(-d1 / d2, -0.25, 0.25);
+  if (0.5 * std::abs(d1 * step) < 1e-14) {
+    w = {c, sn, J.r}, p[0] = J.p[0], p[1] = J.p[1], g = g0;
+    return true;
+  }
+  if (!(std::abs(step) < 1e-4)) return false;
+  turn(c, sn, step);
+  const double r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);
+  w = {c, sn, r0};
+  if constexpr (N == 2) {
+    p[0] = s.a * c, p[1] = s.b * sn;
+  } else {
+    p[0] = r0 * c, p[1] = r0 * sn;
+  }
+  g = g0 + 0.5 * d1 * step;
+  return true;
+}
+
+#if defined(__SSE2__)
+/// The first Newton evaluation of both searches of a pair of n = 4 stones at once, i's point in
+/// j's potential in lane 0 and j's in i's in lane 1 (SSE2, two doubles a register): the same
+/// operations in the same order as depth_derivatives<4, 4> (so the same bits), half the
+/// instructions, the two divisions and roots side by side.
+using V2 = double __attribute__((vector_size(16)));
+using V2i = long long __attribute__((vector_size(16)));
+inline V2 v_abs(V2 x) { return (V2)((V2i)x & V2i{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
+inline V2 v_copysign(V2 m, V2 s) {
+  const V2i sign{static_cast<long long>(0x8000000000000000ULL), static_cast<long long>(0x8000000000000000ULL)};
+  return (V2)(((V2i)m & ~sign) | ((V2i)s & sign));
+}
+inline V2 v_sqrt(V2 x) { return (V2)_mm_sqrt_pd((__m128d)x); }
+
+/// Lane k: the surface of shape s[k] at (c[k], sn[k]) (guess r0[k]) in the potential of o[k]
+/// through the frame f[k]: g[k], d1[k], d2[k] and of the jets J[k] the point and r, r', r''.
+[[gnu::always_inline]] inline void depth_derivatives_pair4(const Shape* const s[2], const Shape* const o[2],
+                                                           const Frame* const f[2], const double c[2],
+                                                           const double sn[2], const double r0[2], double g[2],
+                                                           double d1[2], double d2[2], SurfaceJet J[2]) {
+  constexpr double n = 4.0;
+  const V2 C{c[0], c[1]}, Sn{sn[0], sn[1]}, ia{s[0]->ia, s[1]->ia}, ib{s[0]->ib, s[1]->ib};
+  const V2 X = v_abs(C) * ia, Y = v_abs(Sn) * ib;
+  const V2 x2 = X * X, y2 = Y * Y, x1 = x2 * X, y1 = y2 * Y;
+  const V2 S = x1 * X + y1 * Y;
+  const V2 R0{r0[0], r0[1]}, r02 = R0 * R0, e = 1.0 - r02 * r02 * S;
+  V2 r = R0 * (1.0 + e * (0.25 + e * (5.0 / 32.0))), iS = (r * r) * (r * r);
+  const V2i series = v_abs(e) < 1e-5;
+  if (!(series[0] && series[1])) {  // a lane without a close guess: the root
+    const V2 iSx = 1.0 / S, rx = v_sqrt(v_sqrt(iSx));
+    iS = series ? iS : iSx, r = series ? r : rx;
+  }
+  const V2 Ad = -Sn * ia, Bd = C * ib;
+  const V2 S1 = v_copysign(x1, C) * Ad + v_copysign(y1, Sn) * Bd;
+  const V2 S2 = (n - 1.0) * (x2 * Ad * Ad + y2 * Bd * Bd) - S;
+  const V2 e1 = S1 * iS, L1 = -e1, L2 = -(S2 * iS - n * e1 * e1);
+  const V2 r1 = r * L1, r2 = r * (L2 + L1 * L1);
+  const V2 p0 = r * C, p1 = r * Sn;
+  const V2 d10 = r1 * C - r * Sn, d11 = r1 * Sn + r * C;
+  const V2 d20 = r2 * C - 2.0 * r1 * Sn - r * C, d21 = r2 * Sn + 2.0 * r1 * C - r * Sn;
+  const V2 fc{f[0]->c, f[1]->c}, fs{f[0]->s, f[1]->s}, tx{f[0]->tx, f[1]->tx}, ty{f[0]->ty, f[1]->ty};
+  const V2 qx = fc * p0 - fs * p1 + tx, qy = fs * p0 + fc * p1 + ty;
+  const V2 q1x = fc * d10 - fs * d11, q1y = fs * d10 + fc * d11;
+  const V2 q2x = fc * d20 - fs * d21, q2y = fs * d20 + fc * d21;
+  const V2 oa{o[0]->ia, o[1]->ia}, ob{o[0]->ib, o[1]->ib};
+  const V2 U = v_abs(qx) * oa, W = v_abs(qy) * ob;
+  const V2 u2 = U * U, w2 = W * W, u1 = u2 * U, w1 = w2 * W;
+  const V2 Fx = v_copysign(n * oa * u1, qx), Fy = v_copysign(n * ob * w1, qy);
+  const V2 Hxx = n * (n - 1.0) * oa * oa * u2, Hyy = n * (n - 1.0) * ob * ob * w2;
+  const V2 G1 = Fx * q1x + Fy * q1y;
+  const V2 G2 = Hxx * q1x * q1x + Hyy * q1y * q1y + Fx * q2x + Fy * q2y;
+  const V2 G = u1 * U + w1 * W - 1.0;
+  for (int k = 0; k < 2; ++k) {  // what the end of the iteration reads (newton_done)
+    g[k] = G[k], d1[k] = G1[k], d2[k] = G2[k];
+    J[k].p[0] = p0[k], J[k].p[1] = p1[k], J[k].r = r[k], J[k].r1 = r1[k], J[k].r2 = r2[k];
+  }
+}
+
+/// normal_and_radius<4> of lane k: shape s[k] at (x[k], y[k]), the same operations lane by lane.
+[[gnu::always_inline]] inline void normal_and_radius_pair4(const Shape* const s[2], const double x[2],
+                                                           const double y[2], double nx[2], double ny[2],
+                                                           double rho[2]) {
+  constexpr double n = 4.0;
+  const V2 px{x[0], x[1]}, py{y[0], y[1]}, ia{s[0]->ia, s[1]->ia}, ib{s[0]->ib, s[1]->ib};
+  const V2 X = v_abs(px) * ia, Y = v_abs(py) * ib, X2 = X * X, Y2 = Y * Y;
+  const V2 gx = v_copysign(ia * X2 * X, px), gy = v_copysign(ib * Y2 * Y, py);
+  const V2 hxx = (n - 1.0) * ia * ia * X2, hyy = (n - 1.0) * ib * ib * Y2;
+  const V2 g2 = gx * gx + gy * gy, g = v_sqrt(g2);
+  const V2 k = gy * gy * hxx + gx * gx * hyy, g3 = g2 * g;
+  const V2 cap{kRhoCap * std::max(s[0]->a, s[0]->b), kRhoCap * std::max(s[1]->a, s[1]->b)};
+  const V2i capped = !(k * cap > g3);
+  const V2 t = 1.0 / (capped ? g : g * k), m = capped ? t : k * t;
+  const V2 Nx = gx * m, Ny = gy * m, R = capped ? cap : g2 * g2 * t;
+  nx[0] = Nx[0], nx[1] = Nx[1], ny[0] = Ny[0], ny[1] = Ny[1], rho[0] = R[0], rho[1] = R[1];
+}
+#endif
+}  // namespace detail
+
 /// A closed contact's geometry in the world frame.
 struct ContactGeometry {
   double delta;               // m: overlap of the virtual contact circles, eq. (29)
@@ -419,25 +526,62 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
                    double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
                    SearchCounters* count = nullptr) {
   const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
+  const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
   double pi[2], pj[2];  // the contact points in their particles' frames
-  if (deepest<Ni, Nj>(si, sj, fij, w_i, pi, count) >= 0.0) {
+  // Both searches warm (most steps): their first Newton evaluations side by side; a search
+  // that does not end after it runs again in deepest() (the same numbers: one evaluation repeated).
+  bool done_i = false, done_j = false;
+  double g_i = 0.0, g_j = 0.0;
+  WarmStart v_i = w_i, v_j = w_j;
+#if defined(__SSE2__)
+  if constexpr (Ni == 4 && Nj == 4) {
+    if (std::isfinite(w_i.c) && std::isfinite(w_j.c)) {
+      const Shape *own[2] = {&si, &sj}, *other[2] = {&sj, &si};
+      const Frame* fr[2] = {&fij, &fji};
+      const double c[2] = {w_i.c, w_j.c}, sn[2] = {w_i.s, w_j.s}, r0[2] = {w_i.r, w_j.r};
+      double g0[2], d1[2], d2[2];
+      SurfaceJet J[2];
+      detail::depth_derivatives_pair4(own, other, fr, c, sn, r0, g0, d1, d2, J);
+      done_i = detail::newton_done<4>(si, c[0], sn[0], g0[0], d1[0], d2[0], J[0], v_i, pi, g_i);
+      done_j = detail::newton_done<4>(sj, c[1], sn[1], g0[1], d1[1], d2[1], J[1], v_j, pj, g_j);
+    }
+  }
+#endif
+  auto take = [&](bool done, const WarmStart& v, WarmStart& w) {  // a search the paired step ended
+    if (done && count) ++count->calls, ++count->iterations;
+    if (done) w = v;
+    return done;
+  };
+  if (!take(done_i, v_i, w_i)) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count);
+  if (g_i >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
     return false;
   }
-  const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
+  if (!take(done_j, v_j, w_j)) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count);
   // Two convex shapes that overlap each have a point inside the other: a warm start that ends
   // outside followed a minimum that is no longer the deepest; search again from samples.
-  if (deepest<Nj, Ni>(sj, si, fji, w_j, pj, count) >= 0.0) {
+  if (g_j >= 0.0) {
     w_j = WarmStart{};
     deepest<Nj, Ni>(sj, si, fji, w_j, pj, count);
   }
-  double nx, ny;
-  g.rho_i = normal_and_radius<Ni>(si, pi[0], pi[1], nx, ny);
+  double nx[2], ny[2];  // the normals of i at pi and of j at pj, in their frames
+#if defined(__SSE2__)
+  if constexpr (Ni == 4 && Nj == 4) {
+    const Shape* own[2] = {&si, &sj};
+    const double x[2] = {pi[0], pj[0]}, y[2] = {pi[1], pj[1]};
+    double rho[2];
+    detail::normal_and_radius_pair4(own, x, y, nx, ny, rho);
+    g.rho_i = rho[0], g.rho_j = rho[1];
+  } else
+#endif
+  {
+    g.rho_i = normal_and_radius<Ni>(si, pi[0], pi[1], nx[0], ny[0]);
+    g.rho_j = normal_and_radius<Nj>(sj, pj[0], pj[1], nx[1], ny[1]);
+  }
   g.pix = xi + ci * pi[0] - s_i * pi[1], g.piy = yi + s_i * pi[0] + ci * pi[1];
-  const double cix = g.pix - g.rho_i * (ci * nx - s_i * ny), ciy = g.piy - g.rho_i * (s_i * nx + ci * ny);
-  g.rho_j = normal_and_radius<Nj>(sj, pj[0], pj[1], nx, ny);
+  const double cix = g.pix - g.rho_i * (ci * nx[0] - s_i * ny[0]), ciy = g.piy - g.rho_i * (s_i * nx[0] + ci * ny[0]);
   g.pjx = xj + cj * pj[0] - s_j * pj[1], g.pjy = yj + s_j * pj[0] + cj * pj[1];
-  const double cjx = g.pjx - g.rho_j * (cj * nx - s_j * ny), cjy = g.pjy - g.rho_j * (s_j * nx + cj * ny);
+  const double cjx = g.pjx - g.rho_j * (cj * nx[1] - s_j * ny[1]), cjy = g.pjy - g.rho_j * (s_j * nx[1] + cj * ny[1]);
   const double dx = cjx - cix, dy = cjy - ciy, d = std::sqrt(dx * dx + dy * dy);
   g.delta = g.rho_i + g.rho_j - d;
   unit_or_x(dx, dy, d, g.nx, g.ny);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -230,6 +231,84 @@ TEST(Superquadric, IntegerExponentFastPathsMatchStdPow) {
     EXPECT_LT(std::hypot(f.pjx - g.pjx, f.pjy - g.pjy), 1e-8) << "trial " << trial;
   }
   EXPECT_GE(compared, 30);
+}
+
+TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
+  // n = 4 pairs with both warm starts set take their first Newton evaluations side by side
+  // (two lanes of a register) and the root of r from the carried radius; the result must be
+  // the one of the two searches run one after the other by deepest() and normal_and_radius(),
+  // to the last bit (the same operations in the same order), over random overlapping pairs
+  // moved a little from their converged contact (the usual step), and some moved far.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int compared = 0, paired_moves = 0;
+  for (int trial = 0; trial < 800; ++trial) {
+    const double a_i = 0.005 + 0.01 * U(rng), a_j = 0.005 + 0.01 * U(rng);
+    const sq::Shape A{a_i, a_i * (0.6 + 0.4 * U(rng)), 4.0}, B{a_j, a_j * (0.6 + 0.4 * U(rng)), 4.0};
+    const double ti = 2 * kPi * U(rng), tj = 2 * kPi * U(rng), dir = 2 * kPi * U(rng);
+    const double d = (0.9 + 0.3 * U(rng)) * (a_i + a_j), xj = d * std::cos(dir), yj = d * std::sin(dir);
+    sq::WarmStart wi, wj;
+    sq::ContactGeometry g0{};
+    if (!sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), wi, wj,
+                                 g0))
+      continue;
+    // the next step: small (1e-7 of the size, 1e-6 rad) or, one trial in four, large moves
+    const double m = trial % 4 ? 1e-7 : 3e-2, dx = m * a_i * (U(rng) - 0.5), dy = m * a_i * (U(rng) - 0.5);
+    const double ui = ti + 10 * m * (U(rng) - 0.5), uj = tj + 10 * m * (U(rng) - 0.5);
+    const double ci = std::cos(ui), si = std::sin(ui), cj = std::cos(uj), sj = std::sin(uj);
+    sq::WarmStart pi = wi, pj = wj, qi = wi, qj = wj;
+    sq::ContactGeometry g{};
+    const bool closed = sq::contact_sq_sq<4, 4>(A, 0, 0, ci, si, B, xj + dx, yj + dy, cj, sj, pi, pj, g);
+    // one at a time
+    const sq::Frame fij = sq::relative_frame(0, 0, ci, si, xj + dx, yj + dy, cj, sj);
+    const sq::Frame fji = sq::relative_frame(xj + dx, yj + dy, cj, sj, 0, 0, ci, si);
+    double P[2], Q[2];
+    if (!(sq::deepest<4, 4>(A, B, fij, qi, P) < 0.0)) {
+      EXPECT_FALSE(closed) << "trial " << trial;
+      continue;
+    }
+    if (!(sq::deepest<4, 4>(B, A, fji, qj, Q) < 0.0)) qj = sq::WarmStart{}, sq::deepest<4, 4>(B, A, fji, qj, Q);
+    ASSERT_TRUE(closed) << "trial " << trial;
+    ++compared, paired_moves += trial % 4 != 0;
+    double nx, ny;
+    EXPECT_EQ(g.rho_i, sq::normal_and_radius<4>(A, P[0], P[1], nx, ny)) << "trial " << trial;
+    EXPECT_EQ(g.rho_j, sq::normal_and_radius<4>(B, Q[0], Q[1], nx, ny)) << "trial " << trial;
+    EXPECT_EQ(g.pix, ci * P[0] - si * P[1]) << "trial " << trial;
+    EXPECT_EQ(g.piy, si * P[0] + ci * P[1]) << "trial " << trial;
+    const double Xj = xj + dx, Yj = yj + dy;
+    EXPECT_EQ(g.pjx, Xj + cj * Q[0] - sj * Q[1]) << "trial " << trial;
+    EXPECT_EQ(g.pjy, Yj + sj * Q[0] + cj * Q[1]) << "trial " << trial;
+    EXPECT_EQ(pi.c, qi.c);
+    EXPECT_EQ(pi.s, qi.s);
+    EXPECT_EQ(pi.r, qi.r);
+    EXPECT_EQ(pj.c, qj.c);
+    EXPECT_EQ(pj.s, qj.s);
+    EXPECT_EQ(pj.r, qj.r);
+  }
+  EXPECT_GE(compared, 200);
+  EXPECT_GE(paired_moves, 150);
+}
+
+TEST(Superquadric, RootFromACloseGuessIsTheRoot) {
+  // surface_derivatives<4> with a guess r0 of r = S^(-1/4) within 1e-5 of S (e = 1 - r0^4 S):
+  // r = r0 (1 + e/4 + 5 e^2 / 32), error below e^3 / 8; against the root itself (sqrt of sqrt)
+  // to 4 ulp, its derivatives to 1e-14 and 1e-13 (1/S as r^4: a few ulp apart).
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> half_a(0.01, 0.02), half_b(0.006, 0.01), angle(0.0, 2 * kPi), off(-1e-6, 1e-6);
+  double worst = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const sq::Shape s{half_a(rng), half_b(rng), 4.0};
+    const double t = angle(rng), c = std::cos(t), sn = std::sin(t);
+    sq::SurfaceJet exact, guessed;
+    sq::surface_derivatives<4>(s, c, sn, exact);
+    const double r0 = exact.r * (1.0 + off(rng));
+    sq::surface_derivatives<4>(s, c, sn, guessed, r0);
+    worst = std::max(worst, std::abs(guessed.r - exact.r) / exact.r);
+    EXPECT_NEAR(guessed.r1, exact.r1, 1e-14 * (exact.r + std::abs(exact.r1)));
+    EXPECT_NEAR(guessed.r2, exact.r2, 1e-13 * (exact.r + std::abs(exact.r2)));
+  }
+  std::printf("root from a guess within 1e-6: worst relative error %.3g\n", worst);
+  EXPECT_LT(worst, 4 * std::numeric_limits<double>::epsilon());
 }
 
 TEST(Superquadric, NeighbourListsByShapeKindKeepTheirHistory) {
