@@ -340,9 +340,11 @@ inline const Circle64& circle64() {
 /// for N = 4 the radius from the evaluated one by its Taylor series, r + s r' + s^2 r''/2 (error
 /// below s^3 r'''/6, 2e-13 r''' for s < 1e-4 rad, 1e-14 m on a 1 cm stone: no root, no division);
 /// for N = 2 (a c, b s) exactly; for any other n by surface().
+/// first > 0: the search's first iterations were taken outside (contact_sq_sq's paired step);
+/// it goes on from w at iteration `first` (12: straight to the fallback).
 template <int Ni, int Nj>
 double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, double p[2],
-               SearchCounters* count = nullptr) {
+               SearchCounters* count = nullptr, int first = 0) {
   auto g_at = [&](double t) { return depth_at<Ni, Nj>(si, sj, f, std::cos(t), std::sin(t)); };
   const detail::Circle64& circle = detail::circle64();
   auto sample = [&](int stride) {  // the best of 64 / stride samples: its index
@@ -359,7 +361,7 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, d
     const int k = sample(2);
     c = circle.c[k], sn = circle.s[k], r0 = std::numeric_limits<double>::quiet_NaN();
   }
-  for (int it = 0; it < 12; ++it) {
+  for (int it = first; it < 12; ++it) {
     if (count) ++count->iterations;
     double d1, d2;
     SurfaceJet J;
@@ -405,29 +407,32 @@ inline void unit_or_x(double dx, double dy, double d, double& ux, double& uy) {
 }
 
 namespace detail {
-/// The end of one Newton iteration of deepest() from the evaluation (g0, d1, d2, J) at (c, sn):
-/// true when deepest() would return after it (a flat minimum, or a step below 1e-4 rad taken),
-/// with w, p and the returned potential g set exactly as deepest() sets them.
+/// Where the first Newton iteration of deepest() leaves a search begun outside it: ended; to go
+/// on from the turned direction (its second iteration); to the fallback (a concave g); or not run.
+enum class Newton { kDone, kGoOn, kFallback, kNotRun };
+/// The end of one Newton iteration of deepest() from the evaluation (g0, d1, d2, J) at (c, sn),
+/// w, p and the returned potential g set exactly as deepest() sets them (w: the turned direction
+/// when it goes on; unchanged for the fallback).
 template <int N>
-inline bool newton_done(const Shape& s, double c, double sn, double g0, double d1, double d2, const SurfaceJet& J,
-                        WarmStart& w, double p[2], double& g) {
-  if (!(d2 > 0.0)) return false;
+inline Newton newton_step(const Shape& s, double c, double sn, double g0, double d1, double d2, const SurfaceJet& J,
+                          WarmStart& w, double p[2], double& g) {
+  if (!(d2 > 0.0)) return Newton::kFallback;
   const double step = std::clamp(-d1 / d2, -0.25, 0.25);
   if (0.5 * std::abs(d1 * step) < 1e-14) {
     w = {c, sn, J.r}, p[0] = J.p[0], p[1] = J.p[1], g = g0;
-    return true;
+    return Newton::kDone;
   }
-  if (!(std::abs(step) < 1e-4)) return false;
   turn(c, sn, step);
   const double r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);
   w = {c, sn, r0};
+  if (!(std::abs(step) < 1e-4)) return Newton::kGoOn;
   if constexpr (N == 2) {
     p[0] = s.a * c, p[1] = s.b * sn;
   } else {
     p[0] = r0 * c, p[1] = r0 * sn;
   }
   g = g0 + 0.5 * d1 * step;
-  return true;
+  return Newton::kDone;
 }
 
 #if defined(__SSE2__)
@@ -529,8 +534,9 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
   const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
   double pi[2], pj[2];  // the contact points in their particles' frames
   // Both searches warm (most steps): their first Newton evaluations side by side; a search
-  // that does not end after it runs again in deepest() (the same numbers: one evaluation repeated).
-  bool done_i = false, done_j = false;
+  // that does not end after it goes on in deepest() from its second iteration or its fallback
+  // (the same numbers as one deepest()).
+  detail::Newton st_i = detail::Newton::kNotRun, st_j = detail::Newton::kNotRun;
   double g_i = 0.0, g_j = 0.0;
   WarmStart v_i = w_i, v_j = w_j;
 #if defined(__SSE2__)
@@ -542,22 +548,24 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
       double g0[2], d1[2], d2[2];
       SurfaceJet J[2];
       detail::depth_derivatives_pair4(own, other, fr, c, sn, r0, g0, d1, d2, J);
-      done_i = detail::newton_done<4>(si, c[0], sn[0], g0[0], d1[0], d2[0], J[0], v_i, pi, g_i);
-      done_j = detail::newton_done<4>(sj, c[1], sn[1], g0[1], d1[1], d2[1], J[1], v_j, pj, g_j);
+      st_i = detail::newton_step<4>(si, c[0], sn[0], g0[0], d1[0], d2[0], J[0], v_i, pi, g_i);
+      st_j = detail::newton_step<4>(sj, c[1], sn[1], g0[1], d1[1], d2[1], J[1], v_j, pj, g_j);
     }
   }
 #endif
-  auto take = [&](bool done, const WarmStart& v, WarmStart& w) {  // a search the paired step ended
-    if (done && count) ++count->calls, ++count->iterations;
-    if (done) w = v;
-    return done;
+  // the iteration deepest() takes a search on at (0: from the start), -1: ended
+  auto begun = [&](detail::Newton st, const WarmStart& v, WarmStart& w) {
+    if (st == detail::Newton::kNotRun) return 0;
+    w = v;
+    if (count) ++count->iterations, count->calls += st == detail::Newton::kDone;
+    return st == detail::Newton::kDone ? -1 : st == detail::Newton::kGoOn ? 1 : 12;
   };
-  if (!take(done_i, v_i, w_i)) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count);
+  if (const int k = begun(st_i, v_i, w_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k);
   if (g_i >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
     return false;
   }
-  if (!take(done_j, v_j, w_j)) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count);
+  if (const int k = begun(st_j, v_j, w_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k);
   // Two convex shapes that overlap each have a point inside the other: a warm start that ends
   // outside followed a minimum that is no longer the deepest; search again from samples.
   if (g_j >= 0.0) {
