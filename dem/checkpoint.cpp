@@ -34,12 +34,14 @@ void io_pairs(cosim::Archive& a, const char* name, std::vector<int>& i, std::vec
 }
 
 void io_warm(cosim::Archive& a, const char* name, std::vector<sq::WarmStart>& w) {
-  std::vector<double> c, s;
-  for (const sq::WarmStart& x : w) c.push_back(x.c), s.push_back(x.s);
-  a.io(std::string(name) + "_c", c), a.io(std::string(name) + "_s", s);
+  std::vector<double> c, s, r;  // the contact point's angle (cos, sin) and its polar radius
+  for (const sq::WarmStart& x : w) c.push_back(x.c), s.push_back(x.s), r.push_back(x.r);
+  a.io(std::string(name) + "_c", c), a.io(std::string(name) + "_s", s), a.io(std::string(name) + "_r", r);
   if (a.writing()) return;
+  if (r.size() != c.size() || s.size() != c.size())
+    throw cosim::InputError(fmt::format("{}: the warm starts {} are of unequal columns (damaged?)", a.path(), name));
   w.resize(c.size());
-  for (std::size_t k = 0; k < c.size() && k < s.size(); ++k) w[k] = {c[k], s[k]};
+  for (std::size_t k = 0; k < c.size(); ++k) w[k] = {c[k], s[k], r[k]};
 }
 
 }  // namespace
