@@ -216,6 +216,7 @@ Config config_from_case(const cosim::Case& c) {
     cs.v_max = k.real("v_max");
     cs.max_displacement = k.real("max_displacement");
     cs.stop_on_displacement = k.flag("stop_on_displacement");
+    cs.recut = k.flag("recut");
     if (cs.motion == "sine") {
       if (!k.has("period")) k.fail("motion", "a sine motion needs flume.caisson.period");
       cs.period = k.real("period");

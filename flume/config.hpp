@@ -103,6 +103,9 @@ struct CaissonSpec {
   // dtheta rad); the outline stays as drawn and the displacement check counts from the drawn pose.
   std::array<double, 3> settled{0, 0, 0};
   bool stop_on_displacement = false;
+  // Re-cut the caisson by whole cells when its displacement departs from where its cells put it by
+  // more than max_displacement of a cell (Flume::follow_caisson); false: the walls stay as drawn.
+  bool recut = false;
 };
 
 struct Numerics {

@@ -23,27 +23,36 @@ enum ExtraLimit { kMaxDt = 0, kGrowth, kInitial, kStop, kFixed, kExtraCount };
 const char* kExtraNames[kExtraCount] = {"max dt", "growth", "initial dt", "output time", "fixed dt"};
 }  // namespace
 
+// The solids cut into the apertures, the porous zones and the caisson (cut_geometry).
+struct Flume::Geometry {
+  Apertures ap;
+  std::unique_ptr<Porous> porous;
+  std::unique_ptr<Caisson> caisson;
+};
+
 Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.poisson_solver) {
   set_thread_count(cfg_.numerics.threads);
   grid_ = make_grid(cfg_.grid);
-  std::vector<Polygon> solids = cfg_.obstacles;
-  if (cfg_.caisson.present) solids.push_back(cfg_.caisson.polygon);
-  if (!cfg_.bed_x.empty())
-    solids.push_back(bed_polygon(cfg_.bed_x, cfg_.bed_y, grid_.xf.front(), grid_.xf.back(), grid_.yf.front()));
-  ap_ = cut_cells(grid_, solids);
-  if (!cfg_.porous.empty()) {
-    try {
-      porous_ = std::make_unique<Porous>(grid_, cfg_.porous, solids, cfg_.water.nu, ap_);
-    } catch (const std::invalid_argument& e) {
-      throw cosim::InputError(e.what());
-    }
+  try {
+    Geometry geo = cut_geometry({0, 0});
+    ap_ = std::move(geo.ap);
+    porous_ = std::move(geo.porous);
+    caisson_ = std::move(geo.caisson);
+  } catch (const std::invalid_argument& e) {
+    throw cosim::InputError(e.what());
   }
-  if (cfg_.caisson.present) {
-    try {
-      caisson_ = std::make_unique<Caisson>(grid_, ap_, cfg_.caisson);
-    } catch (const std::invalid_argument& e) {
-      throw cosim::InputError(std::string("flume.caisson: ") + e.what());
-    }
+  if (caisson_) {
+    // the cell a re-cut moves it by: its cells' width and height, when they are all one size
+    const Grid& g = grid_;
+    const int c0 = caisson_->cells().front();
+    cell_h_ = {g.dx[std::size_t(c0 % g.nx)], g.dy[std::size_t(c0 / g.nx)]};
+    cell_min_ = cell_h_;
+    for (int c : caisson_->cells())
+      for (int a = 0; a < 2; ++a) {
+        const double h = a == 0 ? g.dx[std::size_t(c % g.nx)] : g.dy[std::size_t(c / g.nx)];
+        cell_min_[a] = std::min(cell_min_[a], h);
+        if (std::abs(h - cell_h_[a]) > 1e-9 * cell_h_[a]) cell_h_[a] = NAN;  // no re-cut along a
+      }
   }
   // Faces on the sides of the domain are closed unless the side is open; a wall is a boundary
   // kind, not an aperture, so only the velocity there is fixed (below).
@@ -100,14 +109,7 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   for (const char* n : kExtraNames) limit_names_.emplace_back(n);
 
   vof_ = std::make_unique<Vof>(grid_, ap_, cfg_.numerics.vof_clip);
-  filter_plain_.assign(grid_.cells(), 0);
-  for (int j = 1; j < ny - 1; ++j)
-    for (int i = 1; i < nx - 1; ++i) {
-      bool all = true;
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
-      filter_plain_[grid_.c(i, j)] = all;
-    }
+  mark_plain_cells();
   init_water();
   update_properties();
   init_pressure();
@@ -125,6 +127,221 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   }
 }
 
+void Flume::mark_plain_cells() {
+  const int nx = grid_.nx, ny = grid_.ny;
+  filter_plain_.assign(grid_.cells(), 0);
+  for (int j = 1; j < ny - 1; ++j)
+    for (int i = 1; i < nx - 1; ++i) {
+      bool all = true;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) all = all && ap_.Vc[grid_.c(i + di, j + dj)] > 0;
+      filter_plain_[grid_.c(i, j)] = all;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The geometry: the solids cut into the apertures, the porous zones, the caisson, with the
+// caisson's outline shifted by whole cells (a re-cut).
+
+Flume::Geometry Flume::cut_geometry(std::array<int, 2> shift) const {
+  Geometry geo;
+  std::vector<Polygon> solids = cfg_.obstacles;
+  CaissonSpec spec = cfg_.caisson;
+  const bool moved = shift[0] != 0 || shift[1] != 0;
+  if (spec.present && moved) {
+    // a vertex on a face goes to the face shift cells on, exactly (so the outline stays on faces)
+    auto move = [&](const std::vector<double>& f, double v, int n, double h) {
+      const double tol = 1e-9 * std::max(1.0, std::abs(v));
+      const auto it = std::lower_bound(f.begin(), f.end(), v - tol);
+      const long k = long(it - f.begin());
+      if (it != f.end() && std::abs(*it - v) <= tol) {
+        if (k + n < 0 || k + n >= long(f.size()))
+          throw std::invalid_argument(fmt::format("the outline would leave the grid (its vertex at {:g} m)", v));
+        return f[std::size_t(k + n)];
+      }
+      return n == 0 ? v : v + n * h;
+    };
+    for (auto& v : spec.polygon)
+      v = {move(grid_.xf, v[0], shift[0], cell_h_[0]), move(grid_.yf, v[1], shift[1], cell_h_[1])};
+    if (spec.has_cog)
+      for (int a = 0; a < 2; ++a)
+        if (shift[std::size_t(a)]) spec.cog[std::size_t(a)] += shift[std::size_t(a)] * cell_h_[std::size_t(a)];
+  }
+  if (spec.present) solids.push_back(spec.polygon);
+  if (!cfg_.bed_x.empty())
+    solids.push_back(bed_polygon(cfg_.bed_x, cfg_.bed_y, grid_.xf.front(), grid_.xf.back(), grid_.yf.front()));
+  geo.ap = cut_cells(grid_, solids);
+  if (!cfg_.porous.empty())
+    geo.porous =
+        std::make_unique<Porous>(grid_, cfg_.porous, solids, cfg_.water.nu, geo.ap, moved ? &spec.polygon : nullptr);
+  if (spec.present) {
+    try {
+      geo.caisson = std::make_unique<Caisson>(grid_, geo.ap, spec);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("flume.caisson: ") + e.what());
+    }
+  }
+  return geo;
+}
+
+void Flume::install_geometry(Geometry&& geo, std::array<int, 2> shift) {
+  ap_ = std::move(geo.ap);  // the VOF reads the flume's apertures by reference
+  porous_ = std::move(geo.porous);
+  caisson_ = std::move(geo.caisson);
+  shift_ = shift;
+  face_volumes();
+  mark_plain_cells();
+  if (wave_source_) wave_source_ = std::make_unique<WaveSource>(grid_, ap_, cfg_);
+  courant_rate_ = -1;
+}
+
+bool Flume::follow_caisson(const std::array<double, 3>& displacement) {
+  if (!caisson_ || !cfg_.caisson.recut) return false;
+  std::array<int, 2> to = shift_;
+  for (int a = 0; a < 2; ++a) {
+    const double d = displacement[std::size_t(a)], h = cell_h_[std::size_t(a)];
+    if (!std::isfinite(h)) {  // cells of more than one size along a: refused by recut() once it departs
+      if (std::abs(d) > cfg_.caisson.max_displacement * cell_min_[std::size_t(a)]) to[std::size_t(a)] += d > 0 ? 1 : -1;
+    } else if (std::abs(d - shift_[std::size_t(a)] * h) > cfg_.caisson.max_displacement * h) {
+      to[std::size_t(a)] = int(std::lround(d / h));
+    }
+  }
+  if (to == shift_) return false;
+  recut(to[0] - shift_[0], to[1] - shift_[1]);
+  return true;
+}
+
+void Flume::recut(int di, int dj) {
+  if (!caisson_) throw std::logic_error("Flume::recut without a caisson");
+  if (di == 0 && dj == 0) return;
+  const std::array<int, 2> to{shift_[0] + di, shift_[1] + dj};
+  auto refuse = [&](const std::string& why) {
+    throw cosim::RunError(
+        fmt::format("t = {:.6g} s: the caisson is to be re-cut by ({:+d}, {:+d}) cells, to ({:+.4g}, {:+.4g}) m from "
+                    "its drawn outline, but {}",
+                    t_, di, dj, to[0] * cell_h_[0], to[1] * cell_h_[1], why));
+  };
+  for (int a = 0; a < 2; ++a)
+    if ((a == 0 ? di : dj) != 0 && !std::isfinite(cell_h_[std::size_t(a)]))
+      refuse(
+          fmt::format("its cells are not all one {} ({:.4g} m the smallest): a re-cut moves it by whole cells of "
+                      "one size (put it in a block of uniform spacing, or keep flume.caisson.recut = false)",
+                      a == 0 ? "width" : "height", cell_min_[std::size_t(a)]));
+  Geometry geo;
+  try {
+    geo = cut_geometry(to);
+  } catch (const std::invalid_argument& e) {
+    refuse(e.what());
+  }
+  // the panels the coupling's handshake fixed: the same count, sides, lengths and spacings
+  const auto &a = caisson_->panels(), &b = geo.caisson->panels();
+  if (a.size() != b.size())
+    refuse(
+        fmt::format("it would have {} panels instead of {} (the uniform cells end there, or it meets another "
+                    "solid): the coupling's handshake fixed them",
+                    b.size(), a.size()));
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k].nx != b[k].nx || a[k].ny != b[k].ny || std::abs(a[k].length - b[k].length) > 1e-9 * a[k].length ||
+        std::abs(a[k].delta - b[k].delta) > 1e-9 * a[k].delta)
+      refuse(
+          fmt::format("its panel {} ({}) would be {:.4g} m long, {:.4g} m from its cell's centre, instead of {:.4g} "
+                      "and {:.4g} m: the cells beside it are not the uniform ones",
+                      k, b[k].side, b[k].length, b[k].delta, a[k].length, a[k].delta));
+  const Grid& g = grid_;
+  const std::vector<double> Vc0 = ap_.Vc, Ax0 = ap_.Ax, Ay0 = ap_.Ay;
+  const double V0 = water_volume();
+  Recut r;
+  r.t = t_;
+  r.step = {di, dj};
+  r.shift = to;
+  r.sources = source_total_ - source_at_recut_;
+  install_geometry(std::move(geo), to);
+  // cells it covers: no water
+  std::vector<unsigned char> filled(std::size_t(g.cells()), 0);
+  std::vector<int> opened;
+  for (int c = 0; c < g.cells(); ++c) {
+    const std::size_t k = std::size_t(c);
+    if (Vc0[k] > 0 && ap_.Vc[k] == 0) {
+      r.removed += f_.F[k] * Vc0[k] * g.dx[std::size_t(c % g.nx)] * g.dy[std::size_t(c / g.nx)];
+      f_.F[k] = 0;
+      f_.p[k] = 0;
+    }
+    filled[k] = Vc0[k] > 0 && ap_.Vc[k] > 0;
+    if (Vc0[k] == 0 && ap_.Vc[k] > 0) opened.push_back(c);
+  }
+  // cells it left: F and p from the open neighbour on the side away from it (the one it moved
+  // from), those nearest the water first; p hydrostatic from a neighbour above or below
+  const int si = di > 0 ? -1 : di < 0 ? 1 : 0, sj = dj > 0 ? -1 : dj < 0 ? 1 : 0;
+  const double gy = -cfg_.gravity[1];
+  auto fill_from = [&](int c, int n) {
+    const std::size_t k = std::size_t(c), m = std::size_t(n);
+    f_.F[k] = f_.F[m];
+    f_.p[k] = f_.p[m] + f_.rho[m] * gy * (g.yc[std::size_t(n / g.nx)] - g.yc[std::size_t(c / g.nx)]);
+    filled[k] = 1;
+  };
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (int c : opened) {
+      if (filled[std::size_t(c)]) continue;
+      const int i = c % g.nx, j = c / g.nx;
+      auto ok = [&](int ii, int jj) {
+        return ii >= 0 && ii < g.nx && jj >= 0 && jj < g.ny && filled[std::size_t(g.c(ii, jj))];
+      };
+      if (si != 0 && ok(i + si, j))
+        fill_from(c, g.c(i + si, j));
+      else if (sj != 0 && ok(i, j + sj))
+        fill_from(c, g.c(i, j + sj));
+      else
+        continue;
+      progress = true;
+    }
+  }
+  for (int c : opened)  // none on the side away from it: any open neighbour, else air
+    if (!filled[std::size_t(c)]) {
+      const int i = c % g.nx, j = c / g.nx;
+      const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+      f_.F[std::size_t(c)] = 0;
+      for (const auto& q : nb)
+        if (q[0] >= 0 && q[0] < g.nx && q[1] >= 0 && q[1] < g.ny && filled[std::size_t(g.c(q[0], q[1]))]) {
+          fill_from(c, g.c(q[0], q[1]));
+          break;
+        }
+    }
+  for (int c : opened)
+    r.added +=
+        f_.F[std::size_t(c)] * ap_.Vc[std::size_t(c)] * g.dx[std::size_t(c % g.nx)] * g.dy[std::size_t(c / g.nx)];
+  // faces: closed ones still, new ones at the caisson's velocity (a rigid motion about its CoG)
+  const auto vel = cfg_.caisson.motion == "coupled" ? caisson_vel_ : caisson_->velocity(t_);
+  const auto& G = caisson_->cog();
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i <= g.nx; ++i) {
+      const std::size_t k = std::size_t(g.fx(i, j));
+      if (ap_.Ax[k] == 0)
+        f_.u[k] = 0;
+      else if (Ax0[k] == 0)
+        f_.u[k] = vel[0] - vel[2] * (g.yc[std::size_t(j)] - G[1]);
+    }
+  for (int j = 0; j <= g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = std::size_t(g.fy(i, j));
+      if (ap_.Ay[k] == 0)
+        f_.v[k] = 0;
+      else if (Ay0[k] == 0)
+        f_.v[k] = vel[1] + vel[2] * (g.xc[std::size_t(i)] - G[0]);
+    }
+  update_properties();
+  // the last step's sources (the next VOF step adds their water) move with their panels
+  const auto& P = caisson_->panels();
+  if (cfg_.caisson.motion != "fixed" && src_cell_.size() >= P.size())
+    for (std::size_t k = 0, o = src_cell_.size() - P.size(); k < P.size(); ++k) src_cell_[o + k] = P[k].cell;
+  const double dV = water_volume() - V0;
+  recut_total_ += dV;
+  recut_pending_ += dV;
+  source_at_recut_ = source_total_;
+  ++recuts_;
+  last_recut_ = r;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The window-start state of a coupling window that may be repeated. What is left out is
 // rebuilt by every step before it is read: the face and porous coefficients, the mass fluxes, the
@@ -140,6 +357,13 @@ struct Flume::SavedState {
   std::vector<double> src_rate;
   StepLog log;
   std::array<std::any, 4> sides;
+  // the caisson's cut: a repeated window that re-cut it starts again from the cut it started with
+  struct Cut {
+    std::array<int, 2> shift{0, 0};
+    int recuts = 0;
+    double total = 0, pending = 0, source_at = 0;
+    Recut last;
+  } cut;
 };
 
 Flume::~Flume() = default;
@@ -155,11 +379,15 @@ void Flume::save_state() {
   s.src_cell = src_cell_, s.src_rate = src_rate_;
   s.log = log_;
   for (int k = 0; k < 4; ++k) s.sides[k] = sides_[k]->save();
+  s.cut = {shift_, recuts_, recut_total_, recut_pending_, source_at_recut_, last_recut_};
 }
 
 void Flume::restore_state() {
   if (!saved_) throw std::logic_error("Flume::restore_state before save_state");
   const SavedState& s = *saved_;
+  if (s.cut.shift != shift_) install_geometry(cut_geometry(s.cut.shift), s.cut.shift);
+  shift_ = s.cut.shift, recuts_ = s.cut.recuts, recut_total_ = s.cut.total, recut_pending_ = s.cut.pending;
+  source_at_recut_ = s.cut.source_at, last_recut_ = s.cut.last;
   f_ = s.f;
   t_ = s.t, dt_prev_ = s.dt_prev, next_stop_ = s.next_stop, first_ = s.first;
   inflow_total_ = s.inflow_total, source_total_ = s.source_total, divergence_total_ = s.divergence_total;
@@ -176,6 +404,10 @@ void Flume::restore_state() {
 
 void Flume::step() {
   const auto t0 = std::chrono::steady_clock::now();
+  if (caisson_ && cfg_.caisson.recut && caisson_->moves() && cfg_.caisson.motion != "coupled")
+    follow_caisson(caisson_->displacement(t_));
+  log_.recut = recut_pending_;
+  recut_pending_ = 0;
   const double dt = limit_dt();
   log_.max_courant = courant_rate() * dt;
   for (auto& b : sides_) b->begin_step(*this, t_, dt);

@@ -30,6 +30,16 @@
 
 namespace flume {
 
+/// One re-cut of the caisson (Flume::follow_caisson): when, by how much, and the water it moved.
+struct Recut {
+  double t = 0;
+  std::array<int, 2> step{0, 0};   // cells it moved by (di, dj)
+  std::array<int, 2> shift{0, 0};  // where it is now, in cells from the drawn outline
+  double removed = 0;              // water of the cells it covered (m^2)
+  double added = 0;                // water put into the cells it left (m^2)
+  double sources = 0;              // water the walls' volume sources put in since the last re-cut (m^2)
+};
+
 /// What one step did: the /diagnostics row.
 struct StepLog {
   long step = 0;
@@ -47,6 +57,7 @@ struct StepLog {
   double source = 0;              // water the volume sources added in this step (m^2; a moving caisson)
   double divergence = 0;          // with sources: the water the solve's residual divergence added elsewhere (m^2)
   double overtopping = 0;         // with a caisson: water over its top past its back in this step (m^2; seaward -)
+  double recut = 0;               // water a re-cut of the caisson added (+) or took (-) before this step (m^2)
   int limit = 0;                  // index into limit_names(): the term that set dt
 };
 
@@ -90,6 +101,29 @@ class Flume {
   /// implicit scheme repeats starts again from it and repeats to the last bit (test flume_caisson).
   void save_state();
   void restore_state();
+  /// Re-cut the caisson when `displacement` (x, y m, theta rad: the caisson's from its drawn pose)
+  /// departs from where its cells put it by more than flume.caisson.max_displacement of a cell in x
+  /// or y: its cells become the drawn outline shifted by the nearest whole cells (recut()). Returns
+  /// whether it did. Called by step() for a prescribed motion with flume.caisson.recut; a coupled
+  /// run calls it between windows with the DEM's displacement.
+  bool follow_caisson(const std::array<double, 3>& displacement);
+  /// Shift the caisson's cells to the drawn outline moved by (di, dj) cells: cells it covers lose
+  /// their water, cells it leaves take F and p from their open neighbour away from it and the
+  /// caisson's velocity on their new faces; apertures, porous zones, panels (same count and order,
+  /// their x, y moved), overtopping faces and wave source are cut again. Throws cosim::RunError when
+  /// the shifted outline is off the cell faces or its panels differ in count, side, length or
+  /// spacing (the uniform cells end there), naming the shift.
+  void recut(int di, int dj);
+  /// Where the caisson's cells are, in cells from the drawn outline, and in m (di dx, dj dy).
+  std::array<int, 2> caisson_shift() const { return shift_; }
+  std::array<double, 2> caisson_offset() const {
+    return {shift_[0] ? shift_[0] * cell_h_[0] : 0.0, shift_[1] ? shift_[1] * cell_h_[1] : 0.0};
+  }
+  /// Re-cuts so far, the last one, and the water they added since the start (m^2; the budget's
+  /// own term: water_volume() = initial + inflow + sources + divergence + clipped + recut_total()).
+  int recut_count() const { return recuts_; }
+  const Recut& last_recut() const { return last_recut_; }
+  double recut_total() const { return recut_total_; }
   /// Water that has crossed the caisson's top past its back since the start (m^2, shoreward +).
   double overtopping_total() const { return overtopping_total_; }
   /// Water the volume sources (the moving caisson's walls) have added since the start (m^2).
@@ -147,6 +181,13 @@ class Flume {
   void correct(double dt);
 
   void face_volumes();
+  void mark_plain_cells();
+  // The apertures, porous zones and caisson with its outline shifted by `shift` cells; throws
+  // std::invalid_argument as the constructors do. install_geometry makes them the flume's and
+  // rebuilds what is derived from them (face volumes, the filter's fast path, the wave source).
+  struct Geometry;
+  Geometry cut_geometry(std::array<int, 2> shift) const;
+  void install_geometry(Geometry&& g, std::array<int, 2> shift);
   void init_water();
   void init_pressure();
   void apply_velocity_boundaries(std::vector<double>& u, std::vector<double>& v) const;
@@ -167,6 +208,13 @@ class Flume {
   std::unique_ptr<Caisson> caisson_;
   std::unique_ptr<class WaveSource> wave_source_;
   std::array<double, 3> caisson_vel_{0, 0, 0}, caisson_acc_{0, 0, 0};
+  // the re-cut caisson: its shift from the drawn outline (cells), the uniform cell it moves by (m;
+  // NaN when its cells are not uniform), the re-cuts and their water
+  std::array<int, 2> shift_{0, 0};
+  std::array<double, 2> cell_h_{0, 0}, cell_min_{0, 0};
+  int recuts_ = 0;
+  double recut_total_ = 0, recut_pending_ = 0, source_at_recut_ = 0;
+  Recut last_recut_;
   // Volume sources of this step (m^2/s into the cell; the net-flux mechanism): b += rate / dt in
   // the pressure equation, and the VOF's dilation term adds their water.
   std::vector<int> src_cell_;

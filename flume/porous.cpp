@@ -26,7 +26,7 @@ double Porous::steady_gradient(const PorousZone& z, double nu, double U) {
 }
 
 Porous::Porous(const Grid& g, const std::vector<PorousZone>& zones, const std::vector<Polygon>& solids, double nu_water,
-               Apertures& ap) {
+               Apertures& ap, const Polygon* moved) {
   // Cells: the open fraction loses (1 - n) of the zone's area; the porosity for output.
   gamma_c_.assign(std::size_t(g.cells()), 1.0);
   for (int j = 0; j < g.ny; ++j)
@@ -34,6 +34,7 @@ Porous::Porous(const Grid& g, const std::vector<PorousZone>& zones, const std::v
       const int c = g.c(i, j);
       const double x0 = g.xf[i], x1 = g.xf[i + 1], y0 = g.yf[j], y1 = g.yf[j + 1];
       const double A = g.dx[i] * g.dy[j];
+      if (moved && polygon_rect_area(*moved, x0, x1, y0, y1) > A * (1 - 1e-9)) continue;
       double solid = 0;
       for (const Polygon& p : solids) solid += polygon_rect_area(p, x0, x1, y0, y1);
       double covered = solid, lost = 0;

@@ -40,9 +40,10 @@ class Porous {
  public:
   /// Cut the zones into the apertures `ap` (already cut for the solids); throws
   /// std::invalid_argument naming the zone (counted from 0) where two zones or a zone and a solid
-  /// overlap.
+  /// overlap. `moved`, one of the solids, is a caisson re-cut over the zones (Flume::recut): the
+  /// cells it covers wholly are solid, not an overlap, and are porous again once it has left them.
   Porous(const Grid& g, const std::vector<PorousZone>& zones, const std::vector<Polygon>& solids, double nu_water,
-         Apertures& ap);
+         Apertures& ap, const Polygon* moved = nullptr);
 
   /// The implicit factors of this step from the velocities at its start: 1 / (1 + dt R) and
   /// beta = s / (1 + dt R) on every face.

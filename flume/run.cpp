@@ -71,9 +71,12 @@ class Output {
       for (const Panel& q : P) rows.insert(rows.end(), {q.x, q.y, q.nx, q.ny, q.length});
       file_.write("/interface/panels", rows, {std::uint64_t(P.size()), 5}, "m");
       file_.write("/interface/cog", std::vector<double>{cs->cog()[0], cs->cog()[1]}, {}, "m");
+      // offset: where the caisson's cells are from the drawn outline (re-cuts, flume.caisson.recut); the
+      // panel k is at /interface/panels[k, 0:2] + offset
       interface_ =
           &file_.series("/interface", {{"pressure", {std::uint64_t(P.size())}, cosim::h5::ColumnType::Real, "Pa"},
-                                       {"force", {3}, cosim::h5::ColumnType::Real, "N/m"}});
+                                       {"force", {3}, cosim::h5::ColumnType::Real, "N/m"},
+                                       {"offset", {2}, cosim::h5::ColumnType::Real, "m"}});
     }
     using cosim::h5::ColumnType;
     diag_ = &file_.series("/diagnostics", {{"dt", {}, ColumnType::Real, "s"},
@@ -87,7 +90,8 @@ class Output {
                                            {"inflow", {}, ColumnType::Real, "m^2"},
                                            {"source", {}, ColumnType::Real, "m^2"},
                                            {"overtopping", {}, ColumnType::Real, "m^2"},
-                                           {"limit", {}, ColumnType::Int, ""}});
+                                           {"limit", {}, ColumnType::Int, ""},
+                                           {"recut", {}, ColumnType::Real, "m^2"}});
     std::string names;
     for (std::size_t k = 0; k < fl.limit_names().size(); ++k)
       names += fmt::format("{}{}: {}", k ? ", " : "", k, fl.limit_names()[k]);
@@ -124,19 +128,21 @@ class Output {
     if (!interface_) return {0, 0, 0};
     fl.panel_pressures(panel_p_);
     const auto F = fl.caisson()->force(panel_p_);
-    interface_->append(fl.time(), {panel_p_, std::span<const double>(F.data(), 3)});
+    const auto off = fl.caisson_offset();
+    interface_->append(fl.time(), {panel_p_, std::span<const double>(F.data(), 3), std::span<const double>(off)});
     return F;
   }
 
   /// A coupled run's /interface row at a window's end: the pressures the DEM got for the window.
   void interface_row(double t, const std::vector<double>& p, const Flume& fl) {
     const auto F = fl.caisson()->force(p);
-    interface_->append(t, {p, std::span<const double>(F.data(), 3)});
+    const auto off = fl.caisson_offset();
+    interface_->append(t, {p, std::span<const double>(F.data(), 3), std::span<const double>(off)});
   }
 
   void diagnostics(const Flume& fl) {
     const StepLog& s = fl.last();
-    const double row[12] = {s.dt,
+    const double row[13] = {s.dt,
                             s.volume,
                             s.max_courant,
                             double(s.poisson_iterations),
@@ -147,10 +153,11 @@ class Output {
                             s.inflow,
                             s.source,
                             s.overtopping,
-                            double(s.limit)};
+                            double(s.limit),
+                            s.recut};
     auto col = [&](int k) { return std::span<const double>(row + k, 1); };
-    diag_->append(s.t,
-                  {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8), col(9), col(10), col(11)});
+    diag_->append(s.t, {col(0), col(1), col(2), col(3), col(4), col(5), col(6), col(7), col(8), col(9), col(10),
+                        col(11), col(12)});
     if (file_.maybe_flush()) write_xdmf(fl);
   }
 
@@ -205,6 +212,37 @@ void check_grid_fits(const cosim::Case& c, const Config& cfg) {
            fmt::format("{:.0f} x {:.0f} = {:.3g} cells need about {:.1f} GB ({:.0f} bytes a cell), "
                        "and {:.1f} GB of memory is available: refine less",
                        nx, ny, nx * ny, need / 1e9, kBytesPerCell, have / 1e9));
+}
+
+/// The log line of the flume's last re-cut of the caisson (Flume::follow_caisson).
+std::string recut_text(const Flume& fl) {
+  const Recut& r = fl.last_recut();
+  const auto off = fl.caisson_offset();
+  return fmt::format(
+      "t = {:.6g} s: the caisson re-cut by ({:+d}, {:+d}) cells, now ({:+.4g}, {:+.4g}) m from its drawn outline: "
+      "{:.4g} m^2 of water in the cells it covered, {:.4g} m^2 filled into the cells it left (the walls' sources "
+      "put in {:+.4g} m^2 since the last re-cut)",
+      r.t, r.step[0], r.step[1], off[0], off[1], r.removed, r.added, r.sources);
+}
+
+/// The caisson's reach: the largest distance from its centre of gravity to a panel (m); a rotation
+/// theta moves its walls by up to theta times it.
+double caisson_reach(const Caisson& cs) {
+  double r = 0;
+  for (const Panel& q : cs.panels()) r = std::max(r, std::hypot(q.x - cs.cog()[0], q.y - cs.cog()[1]));
+  return r;
+}
+
+/// The small-displacement check with re-cuts: they follow the translation; a rotation whose walls
+/// move more than max_displacement of a cell is past the model. The warning, or "" when within.
+std::string rotation_warning(double t, double theta, const Caisson& cs, const CaissonSpec& spec, double cell_min) {
+  const double moved = std::abs(theta) * caisson_reach(cs);
+  if (moved <= spec.max_displacement * cell_min) return {};
+  return fmt::format(
+      "t = {:.6g} s: the caisson has turned {:.4g} mrad, which moves its walls by up to {:.4g} m ({:.3g} of the "
+      "smallest cell beside it, {:.4g} m), past flume.caisson.max_displacement = {:g}: re-cuts follow its "
+      "translation, its rotation stays in the small-displacement model (the panels keep their normals)",
+      t, 1e3 * theta, moved, moved / cell_min, cell_min, spec.max_displacement);
 }
 
 /// In a coupled run the coupling decides the caisson's motion: two-way, the DEM's ("coupled");
@@ -299,9 +337,22 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
         vel = {k[3], k[4], k[5]};
         fl.set_caisson_motion(vel, {k[6], k[7], k[8]});
         // from the drawn pose: a pack's settled offset (CaissonSpec::settled) and the run's displacement
-        const double moved = std::hypot(spec.settled[0] + k[0], spec.settled[1] + k[1]);
+        const std::array<double, 3> d{spec.settled[0] + k[0], spec.settled[1] + k[1], spec.settled[2] + k[2]};
+        if (spec.recut) {
+          // between windows: the cells follow the DEM's caisson (the repeated pass of a window
+          // starts again from the cut it started with)
+          if (fl.follow_caisson(d))
+            log(recut_text(fl) + (w->iteration > 0 ? fmt::format(" (pass {} of the window)", w->iteration + 1) : ""));
+          if (!warned)
+            if (const std::string m = rotation_warning(w->t0, d[2], *fl.caisson(), spec, cell_min); !m.empty()) {
+              if (spec.stop_on_displacement) throw cosim::RunError(m + " (flume.caisson.stop_on_displacement)");
+              cosim::log_line(kProgram, false, "warning: " + m + "; warned once");
+              warned = true;
+            }
+        }
+        const double moved = std::hypot(d[0], d[1]);
         const double limit = spec.max_displacement * cell_min;
-        if (moved > limit && !warned) {
+        if (!spec.recut && moved > limit && !warned) {
           const std::string m = fmt::format(
               "t = {:.6g} s: the DEM's caisson has moved {:.4g} m from its drawn pose ({:.3g} of the smallest cell "
               "beside it, {:.4g} m), past flume.caisson.max_displacement = {:g}: the flume keeps it in its cells "
@@ -455,6 +506,14 @@ int run_case(const cosim::RunOptions& o) {
   auto check_displacement = [&] {
     if (!cs || !cs->moves() || displacement_warned || cfg.caisson.motion == "coupled") return;
     const auto d = cs->displacement(fl.time());
+    if (cfg.caisson.recut) {
+      const std::string m = rotation_warning(fl.time(), d[2], *fl.caisson(), cfg.caisson, cell_min);
+      if (m.empty()) return;
+      if (cfg.caisson.stop_on_displacement) throw cosim::RunError(m + " (flume.caisson.stop_on_displacement)");
+      cosim::log_line(kProgram, false, "warning: " + m + "; warned once");
+      displacement_warned = true;
+      return;
+    }
     const double moved = std::hypot(d[0], d[1]), limit = cfg.caisson.max_displacement * cell_min;
     if (moved <= limit) return;
     const std::string m = fmt::format(
@@ -514,7 +573,9 @@ int run_case(const cosim::RunOptions& o) {
       if (cs && dt_iface > 0) stop = std::min(stop, next_iface);
     }
     fl.stop_at(stop);
+    const int recuts = fl.recut_count();
     fl.step();
+    if (fl.recut_count() != recuts) log(recut_text(fl));
     const StepLog& s = fl.last();
     ++steps;
     poisson_s += s.poisson_seconds;
@@ -577,6 +638,7 @@ int run_case(const cosim::RunOptions& o) {
   output.summary("threads", double(thread_count()));
   output.summary("poisson_floor_solves", double(floor_solves));
   output.summary("state_check_seconds", check_seconds);
+  if (cs) output.summary("recuts", double(fl.recut_count()));
   output.finish(fl);
   std::string lim_text;
   for (std::size_t k = 0; k < limit_count.size(); ++k)
@@ -590,14 +652,15 @@ int run_case(const cosim::RunOptions& o) {
                   (fl.water_volume() - V0) / V0, lim_text, check_seconds, checks));
   // the volume budget: what is in the flume = what was there + what came in through the sides + the clip
   const double change = fl.water_volume() - V0, inflow = fl.inflow_total(), source = fl.source_total();
-  const double divergence = fl.divergence_total();
-  const double residual = (change - inflow - source - divergence - clipped) / V0;
-  log(
-      fmt::format("volume budget: change {:.6g} m^2 = inflow through the sides {:.6g} + sources {:.6g}{} + clipped "
-                  "{:.3g}, residual {:.2e} of the volume",
-                  change, inflow, source,
-                  source != 0 ? fmt::format(" + the solve's residual divergence {:.3g}", divergence) : std::string(),
-                  clipped, residual));
+  const double divergence = fl.divergence_total(), recut = fl.recut_total();
+  const double residual = (change - inflow - source - divergence - clipped - recut) / V0;
+  log(fmt::format(
+      "volume budget: change {:.6g} m^2 = inflow through the sides {:.6g} + sources {:.6g}{}{} + clipped "
+      "{:.3g}, residual {:.2e} of the volume",
+      change, inflow, source,
+      source != 0 ? fmt::format(" + the solve's residual divergence {:.3g}", divergence) : std::string(),
+      fl.recut_count() ? fmt::format(" + {} re-cuts of the caisson {:.6g}", fl.recut_count(), recut) : std::string(),
+      clipped, residual));
   output.summary("volume_budget_residual", residual);
   return cosim::kExitOk;
 }

@@ -191,7 +191,12 @@ void declare_flume_keys(Schema& s) {
       .optional();
   s.real("flume.caisson.max_displacement", 0.5, "-", Range::positive(),
          "The small-displacement check: a warning (or a stop, with stop_on_displacement) when the caisson's "
-         "displacement passes this fraction of the smallest cell beside it.");
+         "displacement passes this fraction of the smallest cell beside it; with recut, the fraction of a cell by "
+         "which the displacement may depart from where the caisson's cells are before it is re-cut.");
+  s.boolean("flume.caisson.recut", false,
+            "Follow a moving caisson through the grid: when its displacement departs from its cells by more than "
+            "max_displacement of a cell, its cells are shifted by whole cells (the outline stays on the uniform "
+            "cells; rotation stays in the small-displacement model). README: the caisson and its panels.");
   s.boolean("flume.caisson.stop_on_displacement", false,
             "Stop the run (exit 1, files flushed) instead of warning when the displacement passes max_displacement.");
 

@@ -110,6 +110,9 @@ set_tests_properties(flume_porous_dambreak PROPERTIES LABELS quick TIMEOUT 300)
 cosim_add_test(NAME flume_caisson SOURCES test_caisson.cpp LIBS flume_case LABELS quick TIMEOUT 300)
 # A coupling window repeated (the implicit scheme): restored and run again, to the last bit.
 cosim_add_test(NAME flume_repeat_window SOURCES test_repeat_window.cpp LIBS flume_case LABELS unit TIMEOUT 120)
+# The re-cut caisson: moved 3 cells through still water, its force against the flume drawn there;
+# the budget with the re-cuts' term; the pores it leaves; a shift off the uniform cells refused.
+cosim_add_test(NAME flume_recut SOURCES test_recut.cpp LIBS flume_case LABELS unit TIMEOUT 300)
 # Standing waves on a fixed vertical caisson against Sainflou (force under crest and trough, profile).
 add_test(NAME flume_wall_pressure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wall_pressure.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wall_pressure)

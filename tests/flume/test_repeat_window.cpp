@@ -42,14 +42,20 @@ void expect_same(const Flume& a, const Flume& b, const std::string& what) {
   EXPECT_EQ(a.inflow_total(), b.inflow_total()) << what;
   EXPECT_EQ(a.source_total(), b.source_total()) << what;
   EXPECT_EQ(a.overtopping_total(), b.overtopping_total()) << what;
+  EXPECT_EQ(a.caisson_shift(), b.caisson_shift()) << what;
+  EXPECT_EQ(a.recut_count(), b.recut_count()) << what;
+  EXPECT_EQ(a.recut_total(), b.recut_total()) << what;
   std::vector<double> pa, pb;
   a.panel_pressures(pa), b.panel_pressures(pb);
   EXPECT_EQ(differ(pa, pb), 0) << what << ": panel pressures";
 }
 
 /// Windows of `window` s: `straight` runs each once with the motion of the window, `repeated`
-/// runs each three times (that motion, another, that motion again), restoring in between.
-void compare(const std::string& case_file, std::vector<std::string> sets, int windows, double window) {
+/// runs each three times (that motion, another, that motion again), restoring in between. With
+/// `travel` (m a window) the caisson's cells follow a displacement growing by it each window
+/// (flume.caisson.recut; three times it in the other pass, so that pass re-cuts elsewhere).
+void compare(const std::string& case_file, std::vector<std::string> sets, int windows, double window,
+             double travel = 0) {
   const cosim::Case c = cosim::load_case(kSrc + "/" + case_file, sets);
   Config cfg = config_from_case(c);
   if (cfg.caisson.present) cfg.caisson.motion = "coupled";
@@ -63,6 +69,7 @@ void compare(const std::string& case_file, std::vector<std::string> sets, int wi
   auto run_window = [&](Flume& fl, int w, double scale) {
     const auto m = motion(w, scale);
     fl.set_caisson_motion(m[0], m[1]);
+    if (travel > 0) fl.follow_caisson({scale * travel * w, -0.2 * scale * travel * w, 0.0});
     const double t1 = (w + 1) * window;
     while (fl.time() < t1 - 1e-12) {
       fl.stop_at(t1);
@@ -79,6 +86,9 @@ void compare(const std::string& case_file, std::vector<std::string> sets, int wi
   }
   expect_same(straight, repeated, case_file);
   EXPECT_GT(straight.last().step, windows);  // more than one step a window: the dt history counts
+  if (travel > 0) {
+    EXPECT_GE(straight.recut_count(), 3) << "the windows re-cut the caisson";
+  }
 }
 
 TEST(RepeatWindow, CoupledCaissonRepeatsToTheLastBit) {
@@ -87,6 +97,13 @@ TEST(RepeatWindow, CoupledCaissonRepeatsToTheLastBit) {
 
 TEST(RepeatWindow, RadiatingSideRepeatsToTheLastBit) {
   compare("cases/verification/coupled_caisson.toml", {"flume.boundary.right=radiating"}, 20, 0.004);
+}
+
+// The caisson re-cut between windows (3.8 cells by the last window, 11 in the other pass, and a
+// fifth of that downwards into the porous crest): a repeated window that re-cut it starts again
+// from the cut it started with.
+TEST(RepeatWindow, RecutCaissonRepeatsToTheLastBit) {
+  compare("cases/verification/coupled_caisson.toml", {"flume.caisson.recut=true"}, 20, 0.004, 0.004);
 }
 
 TEST(RepeatWindow, PistonRepeatsToTheLastBit) { compare("cases/verification/piston.toml", {}, 5, 0.02); }
