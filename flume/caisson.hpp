@@ -18,9 +18,13 @@
 // Force on the caisson: F = -sum p n L over the panels, the moment about the centre of gravity
 // M = sum (r - r_G) x (-p n L), counter-clockwise positive (N/m, N m/m per unit width).
 //
-// A moving caisson (prescribed velocity, later the DEM's) keeps its cells; the normal velocity of
-// each panel enters the fluid cell as a volume source through the flume's net-flux mechanism
-// (Flume::Sources), so a moving wall radiates waves and the water budget closes.
+// A moving caisson (prescribed velocity, or the DEM's) keeps its cells between re-cuts; the normal
+// velocity of each panel enters the fluid cell as a volume source through the flume's net-flux
+// mechanism (Flume::Sources), so a moving wall radiates waves and the water budget closes. With
+// flume.caisson.recut the flume builds a new Caisson from the outline shifted by whole cells
+// once the displacement departs from its cells by more than flume.caisson.max_displacement of a
+// cell (Flume::recut): the same panels in the same order, moved; rotation stays in the
+// small-displacement model (the panels translate, their normal velocities carry omega).
 #pragma once
 #include <array>
 #include <string>

@@ -334,6 +334,18 @@ void Flume::recut(int di, int dj) {
   const auto& P = caisson_->panels();
   if (cfg_.caisson.motion != "fixed" && src_cell_.size() >= P.size())
     for (std::size_t k = 0, o = src_cell_.size() - P.size(); k < P.size(); ++k) src_cell_[o + k] = P[k].cell;
+  // The velocities projected onto the new cells (divergence-free but for the walls' sources), the
+  // pressure of that projection dropped: the jump of the cut is the grid's, not a force on the
+  // water, so the next step's pressure (and the panels') is the flow's, not the jump's impulse.
+  if (dt_prev_ > 0) {
+    const std::vector<double> p = f_.p;
+    const StepLog keep = log_;
+    project(dt_prev_);
+    correct(dt_prev_);
+    f_.p = p;
+    log_ = keep;
+    courant_rate_ = -1;
+  }
   const double dV = water_volume() - V0;
   recut_total_ += dV;
   recut_pending_ += dV;

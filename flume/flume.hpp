@@ -98,7 +98,8 @@ class Flume {
   /// Save / restore the whole evolving state: fields, time, the dt history and first-step flag,
   /// the budget totals, the sides' own state (absorption filters, a paddle's velocity), the
   /// caisson's motion, the last step's volume sources and its log. A coupling window that the
-  /// implicit scheme repeats starts again from it and repeats to the last bit (test flume_caisson).
+  /// implicit scheme repeats starts again from it and repeats to the last bit (test flume_caisson);
+  /// with the caisson's cut (a window that re-cut it is restored to the cut it started with).
   void save_state();
   void restore_state();
   /// Re-cut the caisson when `displacement` (x, y m, theta rad: the caisson's from its drawn pose)

@@ -113,6 +113,10 @@ cosim_add_test(NAME flume_repeat_window SOURCES test_repeat_window.cpp LIBS flum
 # The re-cut caisson: moved 3 cells through still water, its force against the flume drawn there;
 # the budget with the re-cuts' term; the pores it leaves; a shift off the uniform cells refused.
 cosim_add_test(NAME flume_recut SOURCES test_recut.cpp LIBS flume_case LABELS unit TIMEOUT 300)
+# The paper's forced oscillation re-cut as it moves against the small-displacement run: force, budget.
+add_test(NAME flume_recut_oscillation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_recut_oscillation.sh
+         ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/recut_oscillation)
+set_tests_properties(flume_recut_oscillation PROPERTIES LABELS verification TIMEOUT 1200)
 # Standing waves on a fixed vertical caisson against Sainflou (force under crest and trough, profile).
 add_test(NAME flume_wall_pressure COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wall_pressure.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wall_pressure)
