@@ -487,6 +487,7 @@ int run_case(const cosim::RunOptions& o) {
   const double dt_iface = c.real("flume.output.interface_interval");
   // The small-displacement check: the caisson keeps its cells, so its displacement is to stay a
   // fraction of the smallest cell beside it.
+  // (a re-cut builds a new Caisson: `cs` is read before the loop only, fl.caisson() in it)
   const Caisson* cs = fl.caisson();
   double cell_min = 0;
   bool displacement_warned = false;
@@ -504,8 +505,9 @@ int run_case(const cosim::RunOptions& o) {
                     cs->cog()[0], cs->cog()[1], cfg.caisson.motion));
   }
   auto check_displacement = [&] {
-    if (!cs || !cs->moves() || displacement_warned || cfg.caisson.motion == "coupled") return;
-    const auto d = cs->displacement(fl.time());
+    const Caisson* now = fl.caisson();
+    if (!now || !now->moves() || displacement_warned || cfg.caisson.motion == "coupled") return;
+    const auto d = now->displacement(fl.time());
     if (cfg.caisson.recut) {
       const std::string m = rotation_warning(fl.time(), d[2], *fl.caisson(), cfg.caisson, cell_min);
       if (m.empty()) return;
