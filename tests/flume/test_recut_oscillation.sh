@@ -3,8 +3,8 @@
 # caisson travels 0.095 m, 4.75 of its 0.02 m cells) with the caisson re-cut as it moves
 # (flume.caisson.recut) against the small-displacement run (its walls in their cells): at these
 # amplitudes the two are the same physics, so the panel force Fx over the last 4 periods agrees
-# within 10 % RMS of the small-displacement run's (measured to 12 s: 3.1 %; README, the caisson and
-# its panels),
+# within 10 % RMS of the small-displacement run's (measured 4.9 %, README: the caisson and its
+# panels),
 # the run re-cuts (at least 40 times: 10 a period), has no NaN and closes its volume budget to
 # 1e-12. usage: test_recut_oscillation.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -e
