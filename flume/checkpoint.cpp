@@ -36,6 +36,16 @@ void Flume::checkpoint(cosim::Archive& a) {
   a.io("divergence_total", divergence_total_), a.io("overtopping_total", overtopping_total_);
   a.io("caisson_velocity", caisson_vel_), a.io("caisson_acceleration", caisson_acc_);
   a.io("caisson_motion_time", caisson_t0_), a.io("wall_velocity", wall_vel_);
+  {  // the caisson's cut (flume.caisson.recut): cut again where the run that wrote it had it
+    auto cut = a.scope("caisson_cut");
+    std::array<double, 2> shift{double(shift_[0]), double(shift_[1])};
+    a.io("shift", shift), a.io("recuts", recuts_), a.io("total", recut_total_);
+    a.io("pending", recut_pending_), a.io("source_at", source_at_recut_);
+    a.io("last_t", last_recut_.t), a.io("last_removed", last_recut_.removed), a.io("last_added", last_recut_.added);
+    a.io("last_sources", last_recut_.sources);
+    const std::array<int, 2> s{int(shift[0]), int(shift[1])};
+    if (!a.writing() && s != shift_) install_geometry(cut_geometry(s), s);
+  }
   a.io("source_cells", src_cell_), a.io("source_rates", src_rate_);
   {
     auto log = a.scope("last_step");
