@@ -44,7 +44,7 @@ void Flume::checkpoint(cosim::Archive& a) {
     a.io("last_t", last_recut_.t), a.io("last_removed", last_recut_.removed), a.io("last_added", last_recut_.added);
     a.io("last_sources", last_recut_.sources);
     const std::array<int, 2> s{int(shift[0]), int(shift[1])};
-    if (!a.writing() && s != shift_) install_geometry(cut_geometry(s), s);
+    if (!a.writing()) cut_at(s);
   }
   a.io("source_cells", src_cell_), a.io("source_rates", src_rate_);
   {

@@ -127,6 +127,10 @@ Flume::Flume(const Config& config) : cfg_(config), poisson_(config.numerics.pois
   }
 }
 
+void Flume::cut_at(std::array<int, 2> shift) {
+  if (shift != shift_) install_geometry(cut_geometry(shift), shift);
+}
+
 void Flume::mark_plain_cells() {
   if (!cfg_.numerics.density_filter) return;  // its fast path only; no filter, no map
   const int nx = grid_.nx, ny = grid_.ny;

@@ -207,6 +207,8 @@ class Flume {
   struct Geometry;
   Geometry cut_geometry(std::array<int, 2> shift) const;
   void install_geometry(Geometry&& g, std::array<int, 2> shift);
+  /// The caisson cut at `shift` (cells from the drawn outline), cut again only when it is not there.
+  void cut_at(std::array<int, 2> shift);
   void init_water();
   void init_pressure();
   void apply_velocity_boundaries(std::vector<double>& u, std::vector<double>& v) const;
