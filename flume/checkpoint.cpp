@@ -35,7 +35,7 @@ void Flume::checkpoint(cosim::Archive& a) {
   a.io("inflow_total", inflow_total_), a.io("source_total", source_total_);
   a.io("divergence_total", divergence_total_), a.io("overtopping_total", overtopping_total_);
   a.io("caisson_velocity", caisson_vel_), a.io("caisson_acceleration", caisson_acc_);
-  a.io("caisson_motion_time", caisson_t0_), a.io("wall_velocity", wall_vel_);
+  a.io("caisson_motion_time", caisson_t0_), a.io("wall_velocity", wall_vel_), a.io("caisson_carry", caisson_carry_);
   {  // the caisson's cut (flume.caisson.recut): cut again where the run that wrote it had it
     auto cut = a.scope("caisson_cut");
     std::array<double, 2> shift{double(shift_[0]), double(shift_[1])};

@@ -371,6 +371,7 @@ struct Flume::SavedState {
   double inflow_total = 0, source_total = 0, divergence_total = 0, overtopping_total = 0;
   std::array<double, 3> caisson_vel{}, caisson_acc{}, wall_vel{};
   double caisson_t0 = 0;
+  bool caisson_carry = true;
   std::vector<int> src_cell;  // the last step's sources: the next step's VOF adds their water
   std::vector<double> src_rate;
   StepLog log;
@@ -394,6 +395,7 @@ void Flume::save_state() {
   s.inflow_total = inflow_total_, s.source_total = source_total_, s.divergence_total = divergence_total_;
   s.overtopping_total = overtopping_total_;
   s.caisson_vel = caisson_vel_, s.caisson_acc = caisson_acc_, s.caisson_t0 = caisson_t0_, s.wall_vel = wall_vel_;
+  s.caisson_carry = caisson_carry_;
   s.src_cell = src_cell_, s.src_rate = src_rate_;
   s.log = log_;
   for (int k = 0; k < 4; ++k) s.sides[k] = sides_[k]->state();
@@ -411,6 +413,7 @@ void Flume::restore_state() {
   inflow_total_ = s.inflow_total, source_total_ = s.source_total, divergence_total_ = s.divergence_total;
   overtopping_total_ = s.overtopping_total;
   caisson_vel_ = s.caisson_vel, caisson_acc_ = s.caisson_acc, caisson_t0_ = s.caisson_t0, wall_vel_ = s.wall_vel;
+  caisson_carry_ = s.caisson_carry;
   src_cell_ = s.src_cell, src_rate_ = s.src_rate;
   log_ = s.log;
   for (int k = 0; k < 4; ++k) sides_[k]->set_state(s.sides[k]);
@@ -588,7 +591,8 @@ void Flume::update_sources(double t_next) {
   if (wave_source_) wave_source_->add(t_next, src_cell_, src_rate_);
   if (!caisson_ || cfg_.caisson.motion == "fixed") return;
   if (cfg_.caisson.motion == "coupled")
-    for (int i = 0; i < 3; ++i) wall_vel_[i] = caisson_vel_[i] + caisson_acc_[i] * (t_next - caisson_t0_);
+    for (int i = 0; i < 3; ++i)
+      wall_vel_[i] = caisson_vel_[i] + (caisson_carry_ ? caisson_acc_[i] * (t_next - caisson_t0_) : 0.0);
   else
     wall_vel_ = caisson_->velocity(t_next);
   caisson_->normal_velocity(wall_vel_, panel_wn_);

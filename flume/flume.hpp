@@ -103,9 +103,11 @@ class Flume {
   /// move at velocity + acceleration (t - now) at the end of each step, so the wall velocity is
   /// continuous across coupling windows of any size (held constant instead, its step at a window's
   /// start acted over the first flume step: a pressure spike where the window shrank).
-  void set_caisson_motion(const std::array<double, 3>& velocity, const std::array<double, 3>& acceleration) {
+  void set_caisson_motion(const std::array<double, 3>& velocity, const std::array<double, 3>& acceleration,
+                          bool carry = true) {
     caisson_vel_ = velocity;
     caisson_acc_ = acceleration;
+    caisson_carry_ = carry;
     caisson_t0_ = t_;
   }
   /// The caisson walls' rigid motion (u, v, omega) in the last step (at its end).
@@ -229,6 +231,7 @@ class Flume {
   std::unique_ptr<Caisson> caisson_;
   std::unique_ptr<class WaveSource> wave_source_;
   std::array<double, 3> caisson_vel_{0, 0, 0}, caisson_acc_{0, 0, 0};
+  bool caisson_carry_ = true;                // the walls' velocity carried on by the acceleration within a window
   double caisson_t0_ = 0;                    // when the coupled motion was set
   std::array<double, 3> wall_vel_{0, 0, 0};  // the walls' rigid motion in the last step
   // the re-cut caisson: its shift from the drawn outline (cells), the uniform cell it moves by (m;

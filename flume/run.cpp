@@ -372,7 +372,10 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
         // implicit: the guess is the velocity at the window's end, reached from the accepted one at its
         // start by the window's mean acceleration, so the walls start from that one
         const double ramp = implicit ? w->t1 - w->t0 : 0.0;
-        fl.set_caisson_motion({k[3] - ramp * k[6], k[4] - ramp * k[7], k[5] - ramp * k[8]}, {k[6], k[7], k[8]});
+        // (parallel holds the walls at the DEM's velocity over the window: carried on, the paper's case
+        // ran away in the wave at 19.25 s, README the coupler)
+        fl.set_caisson_motion({k[3] - ramp * k[6], k[4] - ramp * k[7], k[5] - ramp * k[8]}, {k[6], k[7], k[8]},
+                              settings.scheme != 0);
         // from the drawn pose: a pack's settled offset (CaissonSpec::settled) and the run's displacement
         const std::array<double, 3> d{spec.settled[0] + k[0], spec.settled[1] + k[1], spec.settled[2] + k[2]};
         if (spec.recut) {

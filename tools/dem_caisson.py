@@ -17,12 +17,12 @@ Several files are drawn over each other (one label each; default the run's title
 file's end values and extremes.
 
 --waves PERIOD splits each run into waves (like the paper's Fig. 7 discussion) and prints a table
-per wave: a wave starts where Fx crosses zero upward (the push begins) and reaches a fifth of the
-run's largest Fx before it falls back (so a breaking impact's second peak starts no wave);
-starts closer than half a PERIOD to the one before are merged. Per wave k from t_k to t_k+1:
+per wave: a wave starts where Fx crosses its median upward (the push begins) and reaches a fifth
+of the run's largest excess before it falls back (so a breaking impact's second peak starts no wave);
+from the first such start the waves are one PERIOD each (regular waves). Per wave k from t_k to t_k+1:
   peak sliding      max x over [t_k, t_k+1] - x(t_k)
   residual sliding  x(t_k+1) - x(t_k)
-The last wave ends a PERIOD after its start; an unfinished one is left out. --table writes the tables as Markdown.
+An unfinished last wave is left out. --table writes the tables as Markdown.
 """
 import argparse
 import tomllib
@@ -42,6 +42,7 @@ def read(path):
 
 def wave_starts(t, fx, period):
     """Indices where a wave's push begins: Fx up-crossings of zero that reach a fifth of max Fx."""
+    fx = fx - np.median(fx)  # about the still-water force (a tilted caisson's Fx is not zero at rest)
     thr = 0.2 * max(fx.max(), 1e-30)
     up = np.nonzero((fx[:-1] <= 0) & (fx[1:] > 0))[0] + 1
     down = np.nonzero((fx[:-1] > 0) & (fx[1:] <= 0))[0] + 1
@@ -60,8 +61,9 @@ def wave_starts(t, fx, period):
 def per_wave(t, pos, force, period):
     """Rows (k, t_k, t_k+1, peak, residual) in metres, one a finished wave."""
     s = wave_starts(t, force[:, 0], period)
-    if s and t[-1] >= t[s[-1]] + period:  # the last wave has had its period: it ends there
-        s.append(int(np.searchsorted(t, t[s[-1]] + period)))
+    if s:  # regular waves: from the first push on, one wave a period
+        t0 = t[s[0]]
+        s = [int(np.searchsorted(t, t0 + k * period)) for k in range(int((t[-1] - t0) / period + 1e-9) + 1)]
     rows = []
     for k in range(len(s) - 1):
         a, b = s[k], s[k + 1]
