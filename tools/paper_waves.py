@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The paper's scene with waves (cases/takayama2004_waves.toml, the flume alone): a picture like
+"""The paper's scene with waves (cases/takayama2004.toml, the flume alone): a picture like
 the paper's Fig. 5, the wave force and uplift on the caisson beside Goda's design values, the
 overtopping per wave and the water on each side of the caisson.
 

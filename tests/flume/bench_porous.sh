@@ -10,8 +10,8 @@ bin=$1 src=$2 work=${3:-/tmp/bench_porous}
 mkdir -p "$work"
 # the paper's scene with its mound solid: the porous zone replaced by an obstacle of the same outline
 sed -e 's/^\[\[flume.porous\]\].*/[[flume.obstacle]]/' -e '/^porosity = \|^diameter = \|^inertia = \|^law = \|^alpha = \|^beta = /d' \
-  "$src/cases/takayama2004.toml" > "$work/takayama2004.toml"
-sed -e "s|base = \"takayama2004.toml\"|base = \"$work/takayama2004.toml\"|" "$src/cases/takayama2004_waves.toml" > "$work/waves_solid.toml"
+  -e 's|^file = "takayama2004_mound.h5"|file = "'"$src"'/cases/takayama2004_mound.h5"|' \
+  "$src/cases/takayama2004.toml" > "$work/waves_solid.toml"
 run() {  # name case-file extra-args...
   name=$1; case=$2; shift 2
   line=$("$bin/flume" run "$case" --out "$work/$name.h5" "$@" 2>&1 | grep 'steps, wall')
@@ -23,5 +23,5 @@ run() {  # name case-file extra-args...
 echo "| scene | steps | CPU s | us/cell-update (CPU) | load avg |"
 echo "|---|---|---|---|---|"
 run dambreak_porous "$src/cases/verification/porous_dambreak_lin1998.toml"
-run waves_porous_mound "$src/cases/takayama2004_waves.toml" --set run.end_time=20
+run waves_porous_mound "$src/cases/takayama2004.toml" --set run.end_time=20
 run waves_solid_mound "$work/waves_solid.toml" --set run.end_time=20
