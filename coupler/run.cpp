@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -390,9 +391,14 @@ int run_case(const cosim::RunOptions& o) {
       WEXITSTATUS(children[static_cast<std::size_t>(failure->side)].status) == cosim::kExitBadInput)
     throw cosim::InputError(fmt::format("{} refused the case (see its message above); the other side was stopped",
                                         side_name(failure->side)));
-  if (failure)
-    throw cosim::RunError(fmt::format("{} failed: {}; the other side was stopped; files in {} keep what was written",
-                                      side_name(failure->side), failure->message, run_dir.string()));
+  if (failure) {
+    // a side that ended without its message (a crash): how it ended
+    const int st = children[static_cast<std::size_t>(failure->side)].status;
+    const std::string how =
+        WIFSIGNALED(st) ? fmt::format(" ({}: {})", describe_status(st), strsignal(WTERMSIG(st))) : "";
+    throw cosim::RunError(fmt::format("{} failed: {}{}; the other side was stopped; files in {} keep what was written",
+                                      side_name(failure->side), failure->message, how, run_dir.string()));
+  }
   for (const Child& ch : children)
     if (!succeeded(ch.status))
       throw cosim::RunError(fmt::format("{} ended with {} after the last window; files in {}", ch.name,

@@ -140,8 +140,9 @@ void superquadric_orientations(Context& c) {
     t.sq_theta_ref.assign(S.size(), std::numeric_limits<double>::quiet_NaN());
     t.sq_cos_ref.resize(S.size()), t.sq_sin_ref.resize(S.size());
     t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
-    t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size());
   }
+  // (apart: a checkpoint restores the angle caches, not these)
+  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size());
   for (std::size_t k = 0; k < S.size(); ++k) t.sq_ia[k] = 1.0 / S.a[k], t.sq_ib[k] = 1.0 / S.b[k];
   for (std::size_t k = 0; k < S.size(); ++k) {
     const double th = p.theta[static_cast<std::size_t>(S.particle[k])], d = th - t.sq_theta_ref[k];

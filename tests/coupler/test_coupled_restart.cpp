@@ -152,6 +152,29 @@ TEST_F(Restart, ImplicitSchemeContinuesToTheSameCaissonMotion) {
   expect_same_run("implicit_ref", "implicit");
 }
 
+// The paper's case (superquadric stones, the packed mound, re-cuts on): a run extended from its
+// checkpoint (run.end_time raised) against one run straight to the end. Its first restart step
+// once crashed the DEM: the checkpoint restored the superquadrics' angle caches but not the
+// per-step scratch sized with them.
+TEST_F(Restart, ExtendedPaperCaseContinuesToTheSameCaissonMotion) {
+  const std::string paper = kSrc + "/cases/takayama2004.toml";
+  // one checkpoint, after window 45 (t = 0.031 s): before the windows that the first run's end
+  // shapes (its last ones are shared out so that none is a sliver), which a longer run does not take
+  const std::string sets = " --quiet --set coupling.checkpoint_interval=45 --set output.flush_interval=0.2";
+  auto run = [&](const std::string& out, double end) {
+    std::filesystem::remove_all(kOut + "/" + out);
+    return sh(kBin + "/coupler run " + paper + " --out " + kOut + "/" + out + sets +
+              " --set run.end_time=" + std::to_string(end));
+  };
+  Result r = run("paper_ref", 0.07);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run("paper_extended", 0.045);  // the rows past the checkpoint are dropped by the restart
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = sh(kBin + "/coupler run " + paper + " --restart " + kOut + "/paper_extended" + sets + " --set run.end_time=0.07");
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_run("paper_ref", "paper_extended");
+}
+
 TEST_F(Restart, RefusesWhatItCannotContinue) {
   // a folder without checkpoints
   std::filesystem::create_directories(kOut + "/empty");

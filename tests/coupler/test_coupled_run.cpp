@@ -292,6 +292,7 @@ TEST(Faults, KilledSideStopsTheRunCleanly) {
     const Fault f = fault_run("killed_" + side, "", "kill -9 $(pgrep -P $pid -x " + side + ")");
     EXPECT_NE(f.output.find("exit=1"), std::string::npos) << f.output;
     EXPECT_NE(f.output.find(side + " failed: the process ended"), std::string::npos) << f.output;
+    EXPECT_NE(f.output.find("(killed by signal 9: Killed)"), std::string::npos) << f.output;  // how it ended
     EXPECT_EQ(leftover_segments(f.pid), 0);
     const std::string other = side == "dem" ? "flume.h5" : "dem.h5";
     const auto t = rows("killed_" + side + "/" + other, side == "dem" ? "/interface/time" : "/caisson/time");
