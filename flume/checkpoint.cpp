@@ -31,6 +31,9 @@ void Flume::checkpoint(cosim::Archive& a) {
        {Named{"F", &f_.F}, Named{"p", &f_.p}, Named{"rho", &f_.rho}, Named{"mu", &f_.mu}, Named{"nut", &f_.nut},
         Named{"u", &f_.u}, Named{"v", &f_.v}, Named{"rho_u", &f_.rho_u}, Named{"rho_v", &f_.rho_v}})
     io_sized(a, name, *v);
+  // empty before the first step and after a re-cut; a checkpoint without it (older) starts the next
+  // solve from p alone, as after a re-cut
+  if (a.writing() || a.has("p_last")) a.io("p_last", f_.p_last);
   a.io("t", t_), a.io("dt_prev", dt_prev_), a.io("next_stop", next_stop_), a.io("first", first_);
   a.io("inflow_total", inflow_total_), a.io("source_total", source_total_);
   a.io("divergence_total", divergence_total_), a.io("overtopping_total", overtopping_total_);

@@ -234,6 +234,7 @@ class Flume {
   bool caisson_carry_ = true;                // the walls' velocity carried on by the acceleration within a window
   double caisson_t0_ = 0;                    // when the coupled motion was set
   std::array<double, 3> wall_vel_{0, 0, 0};  // the walls' rigid motion in the last step
+  std::vector<double> p_step_;               // the step's pressure before its solve (becomes p_last)
   // the re-cut caisson: its shift from the drawn outline (cells), the uniform cell it moves by (m;
   // NaN when its cells are not uniform), the re-cuts and their water
   std::array<int, 2> shift_{0, 0};
