@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
                         "run",
                         true};
   run.restart_help =
-      "RUN/ folder of a coupled run that stopped: continue it from its last checkpoint (RUN/checkpoints/)";
+      "RUN/ folder of a coupled run that stopped: continue it from its last checkpoint (RUN/checkpoints/); with "
+      "--out NEW/ a copy of RUN/ continues in NEW/ (a branch, e.g. with other coupling numerics)";
   return cosim::cli_main("coupler",
                          "Runs the flume and the DEM of a case as two coupled processes (coupler bench --help: the "
                          "window round trip between stand-in solvers).",

@@ -155,6 +155,43 @@ struct Restart {
   std::string flume, dem, coupler;  // the three files
 };
 
+/// The keys a restart may change: the run's end and the numerics of the coupling and of the
+/// solvers, not the scene. Changed, the continued run no longer repeats an uninterrupted one.
+constexpr const char* kRestartMayChange[] = {"run.end_time",
+                                             "coupling.scheme",
+                                             "coupling.max_window",
+                                             "coupling.tolerance",
+                                             "coupling.max_iterations",
+                                             "coupling.relaxation",
+                                             "coupling.added_mass",
+                                             "coupling.growth_windows",
+                                             "coupling.checkpoint_interval",
+                                             "coupling.heartbeat_timeout",
+                                             "flume.solver.tolerance",
+                                             "flume.solver.threads",
+                                             "dem.threads"};
+
+/// `key=value` of `c`'s value of `key`, as --set writes it (none when the schema has no such key).
+std::optional<std::string> as_override(const cosim::Case& c, const std::string& key) {
+  const cosim::KeyDef* def = cosim::full_schema().find_key(key);
+  if (!def || !c.has(key)) return std::nullopt;
+  switch (def->type) {
+    case cosim::KeyType::Real:
+      return fmt::format("{}={:.17g}", key, c.real(key));
+    case cosim::KeyType::Int:
+      return fmt::format("{}={}", key, c.integer(key));
+    case cosim::KeyType::String:
+      return fmt::format("{}=\"{}\"", key, c.text(key));
+    case cosim::KeyType::RealArray: {
+      std::string v;
+      for (double x : c.reals(key)) v += (v.empty() ? "" : ",") + fmt::format("{:.17g}", x);
+      return fmt::format("{}=[{}]", key, v);
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
 Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir) {
   const std::string folder = (run_dir / "checkpoints").string();
   const auto mine = cosim::checkpoint_windows(folder, "coupler");
@@ -176,23 +213,27 @@ Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir)
     }
     cosim::Archive a(r.coupler, cosim::Archive::Mode::Read);
     a.io("coordinator/t", r.t);
-    // the same case, but for run.end_time (a run may be extended): both read with this run's end time
+    // the same case, but for the keys a restart may change (the end time, the numerics): both read
+    // with this run's values of those
     std::string saved;
     a.text("case", saved);
-    const std::string end = fmt::format("run.end_time={:.17g}", c.real("run.end_time"));
+    std::vector<std::string> these;
+    for (const char* key : kRestartMayChange)
+      if (auto o = as_override(c, key)) these.push_back(*o);
     // the merged text, without its comment lines (the first names the file and the overrides)
     auto resolved = [&](const std::string& text) {
       std::string out, line;
-      std::istringstream in(cosim::load_case_text(text, r.coupler, {end}).text_after_overrides());
+      std::istringstream in(cosim::load_case_text(text, r.coupler, these).text_after_overrides());
       while (std::getline(in, line))
         if (line.rfind('#', 0) != 0) out += line + "\n";
       return out;
     };
     if (resolved(saved) != resolved(c.text_after_overrides()))
-      throw cosim::InputError(fmt::format(
-          "{}: the checkpoint is of another case: only run.end_time may differ from the case the run was started "
-          "with (RUN/case.toml; give the same --set overrides)",
-          r.coupler));
+      throw cosim::InputError(
+          fmt::format("{}: the checkpoint is of another case: only run.end_time and the numerics (coupling.scheme, "
+                      "coupling.max_window, ..., README: restart) may differ from the case the run was started with "
+                      "(RUN/case.toml; give the same --set overrides)",
+                      r.coupler));
     if (c.real("run.end_time") <= r.t * (1 + 1e-12))
       c.fail("run.end_time", fmt::format("the checkpoint {} is at t = {:.9g} s: nothing left to run (raise "
                                          "run.end_time to extend the run)",
@@ -218,16 +259,27 @@ int run_case(const cosim::RunOptions& o) {
   if (!coupled) return run_side_by_side(c, o);
   const Endpoint::Settings settings = settings_from_case(c);
   const double t_end = c.real("run.end_time"), heartbeat = c.real("coupling.heartbeat_timeout");
-  if (!o.restart.empty() && o.out != "run" && std::filesystem::path(o.out) != std::filesystem::path(o.restart))
-    throw cosim::InputError(
-        fmt::format("coupler run --restart {} --out {}: a restart continues the run in its own "
-                    "folder; leave out --out",
-                    o.restart, o.out));
-  const std::filesystem::path run_dir = o.restart.empty() ? o.out : o.restart;
-  if (!o.restart.empty() && !std::filesystem::is_directory(run_dir))
+  if (!o.restart.empty() && !std::filesystem::is_directory(o.restart))
     throw cosim::InputError(fmt::format("coupler run --restart {}: no such folder", o.restart));
+  // --restart RUN/ --out NEW/: a branch, RUN/ copied into NEW/ and continued there (RUN/ untouched)
+  const bool branch = !o.restart.empty() && o.out != "run" &&
+                      std::filesystem::weakly_canonical(o.out) != std::filesystem::weakly_canonical(o.restart);
+  const std::filesystem::path run_dir = o.restart.empty() || branch ? o.out : o.restart;
+  if (branch) {
+    std::error_code ec;
+    if (std::filesystem::exists(run_dir) && !std::filesystem::is_empty(run_dir))
+      throw cosim::InputError(
+          fmt::format("coupler run --restart {} --out {}: {} is not empty (a branch starts "
+                      "in a new folder)",
+                      o.restart, o.out, o.out));
+    find_restart(c, o.restart);  // refused before anything is copied
+    std::filesystem::create_directories(run_dir);
+    std::filesystem::copy(o.restart, run_dir, std::filesystem::copy_options::recursive, ec);
+    if (ec) throw cosim::RunError(fmt::format("cannot copy {} to {}: {}", o.restart, o.out, ec.message()));
+  }
   std::optional<Restart> restart;
   if (!o.restart.empty()) restart = find_restart(c, run_dir);
+  if (branch) cosim::log_line("coupler", o.quiet, fmt::format("a branch of {}: continued in {}", o.restart, o.out));
   const std::string checkpoints = (run_dir / "checkpoints").string();
   const auto interval = std::uint64_t(c.integer("coupling.checkpoint_interval"));
   std::filesystem::create_directories(run_dir);

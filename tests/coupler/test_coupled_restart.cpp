@@ -175,6 +175,45 @@ TEST_F(Restart, ExtendedPaperCaseContinuesToTheSameCaissonMotion) {
   expect_same_run("paper_ref", "paper_extended");
 }
 
+// A branch (`--restart RUN/ --out NEW/`) with other coupling numerics: RUN/ is copied and left as
+// it was, NEW/ has RUN's rows to the checkpoint bit for bit and then its own windows (0.5 ms instead
+// of 1 ms). The settling caisson at 0.5 s moves by less than 1 % of its settlement between the two
+// window sizes (the coupling_window study: 0.1 % at 1 ms, README studies).
+TEST_F(Restart, BranchTakesOtherNumericsFromTheCheckpointAndLeavesTheRun) {
+  const auto ref_windows = read("ref/coupling.h5", "/windows/time");
+  std::filesystem::remove_all(kOut + "/branch");
+  const Result r = sh(restart_cmd("ref", "--out " + kOut + "/branch --set coupling.max_window=0.0005"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(read("ref/coupling.h5", "/windows/time").size(), ref_windows.size());  // the run is untouched
+  const auto t0 = read("ref/dem.h5", "/caisson/time"), t1 = read("branch/dem.h5", "/caisson/time");
+  const auto p0 = read("ref/dem.h5", "/caisson/position"), p1 = read("branch/dem.h5", "/caisson/position");
+  const auto wt = read("branch/coupling.h5", "/windows/time"), wdt = read("branch/coupling.h5", "/windows/dt");
+  ASSERT_FALSE(t0.empty());
+  ASSERT_FALSE(t1.empty());
+  ASSERT_EQ(p0.size(), 3 * t0.size());
+  ASSERT_EQ(p1.size(), 3 * t1.size());
+  // the last checkpoint of a 0.5 s run at 1 ms windows is after window 500: rows before t = 0.45 s
+  // are the run's own
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < std::min(t0.size(), t1.size()) && t0[k] < 0.45; ++k, ++same) {
+    ASSERT_EQ(t0[k], t1[k]);
+    ASSERT_EQ(p0[3 * k + 1], p1[3 * k + 1]) << "t = " << t0[k];
+  }
+  EXPECT_GT(same, 0u);
+  std::size_t fine = 0;
+  for (std::size_t k = 0; k < wt.size(); ++k)
+    if (wt[k] > 0.46) fine += wdt[k] <= 0.0005 * (1 + 1e-9);
+  EXPECT_GT(fine, 0u) << "no 0.5 ms windows after the checkpoint";
+  const double y0 = p0[p0.size() - 2], y1 = p1[p1.size() - 2];
+  std::printf("settlement at %.4g s: %.6g m at 1 ms windows, %.6g m branched to 0.5 ms at the checkpoint\n", t1.back(),
+              y0, y1);
+  EXPECT_NEAR(y1, y0, 0.01 * std::abs(y0));
+  // a branch into a folder that holds something is refused
+  const Result again = sh(restart_cmd("ref", "--out " + kOut + "/branch"));
+  EXPECT_EQ(again.code, 2) << again.output;
+  EXPECT_NE(again.output.find("is not empty"), std::string::npos) << again.output;
+}
+
 TEST_F(Restart, RefusesWhatItCannotContinue) {
   // a folder without checkpoints
   std::filesystem::create_directories(kOut + "/empty");
