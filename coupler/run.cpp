@@ -18,7 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
+#include <set>
 
 #include "added_mass.hpp"
 #include "case_settings.hpp"
@@ -171,27 +171,6 @@ constexpr const char* kRestartMayChange[] = {"run.end_time",
                                              "flume.solver.threads",
                                              "dem.threads"};
 
-/// `key=value` of `c`'s value of `key`, as --set writes it (none when the schema has no such key).
-std::optional<std::string> as_override(const cosim::Case& c, const std::string& key) {
-  const cosim::KeyDef* def = cosim::full_schema().find_key(key);
-  if (!def || !c.has(key)) return std::nullopt;
-  switch (def->type) {
-    case cosim::KeyType::Real:
-      return fmt::format("{}={:.17g}", key, c.real(key));
-    case cosim::KeyType::Int:
-      return fmt::format("{}={}", key, c.integer(key));
-    case cosim::KeyType::String:
-      return fmt::format("{}=\"{}\"", key, c.text(key));
-    case cosim::KeyType::RealArray: {
-      std::string v;
-      for (double x : c.reals(key)) v += (v.empty() ? "" : ",") + fmt::format("{:.17g}", x);
-      return fmt::format("{}=[{}]", key, v);
-    }
-    default:
-      return std::nullopt;
-  }
-}
-
 Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir) {
   const std::string folder = (run_dir / "checkpoints").string();
   const auto mine = cosim::checkpoint_windows(folder, "coupler");
@@ -213,27 +192,32 @@ Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir)
     }
     cosim::Archive a(r.coupler, cosim::Archive::Mode::Read);
     a.io("coordinator/t", r.t);
-    // the same case, but for the keys a restart may change (the end time, the numerics): both read
-    // with this run's values of those
+    // the same case, but for the keys a restart may change (the end time, the numerics): every
+    // key's value compared, given or default, wherever the file writes it
     std::string saved;
     a.text("case", saved);
-    std::vector<std::string> these;
-    for (const char* key : kRestartMayChange)
-      if (auto o = as_override(c, key)) these.push_back(*o);
-    // the merged text, without its comment lines (the first names the file and the overrides)
-    auto resolved = [&](const std::string& text) {
-      std::string out, line;
-      std::istringstream in(cosim::load_case_text(text, r.coupler, these).text_after_overrides());
-      while (std::getline(in, line))
-        if (line.rfind('#', 0) != 0) out += line + "\n";
-      return out;
+    const auto theirs = cosim::load_case_text(saved, r.coupler, {}).values_text(), ours = c.values_text();
+    auto may_change = [](const std::string& path) {
+      return std::any_of(std::begin(kRestartMayChange), std::end(kRestartMayChange),
+                         [&](const char* k) { return path == k; });
     };
-    if (resolved(saved) != resolved(c.text_after_overrides()))
-      throw cosim::InputError(
-          fmt::format("{}: the checkpoint is of another case: only run.end_time and the numerics (coupling.scheme, "
-                      "coupling.max_window, ..., README: restart) may differ from the case the run was started with "
-                      "(RUN/case.toml; give the same --set overrides)",
-                      r.coupler));
+    std::vector<std::string> differ;
+    auto value_in = [](const std::map<std::string, std::string>& m, const std::string& k) {
+      const auto it = m.find(k);
+      return it == m.end() ? std::string("(none)") : it->second;
+    };
+    std::set<std::string> keys;
+    for (const auto& [k, v] : theirs) keys.insert(k);
+    for (const auto& [k, v] : ours) keys.insert(k);
+    for (const std::string& k : keys)
+      if (!may_change(k) && value_in(theirs, k) != value_in(ours, k))
+        differ.push_back(fmt::format("{} = {} (the checkpoint's: {})", k, value_in(ours, k), value_in(theirs, k)));
+    if (!differ.empty())
+      throw cosim::InputError(fmt::format(
+          "{}: the checkpoint is of another case: {}{}; only run.end_time and the numerics (coupling.scheme, "
+          "coupling.max_window, ..., README: restart) may differ from the case the run was started with "
+          "(RUN/case.toml; give the same --set overrides)",
+          r.coupler, differ.front(), differ.size() > 1 ? fmt::format(" and {} more", differ.size() - 1) : ""));
     if (c.real("run.end_time") <= r.t * (1 + 1e-12))
       c.fail("run.end_time", fmt::format("the checkpoint {} is at t = {:.9g} s: nothing left to run (raise "
                                          "run.end_time to extend the run)",

@@ -874,6 +874,14 @@ void Case::fail(const std::string& path, const std::string& message) const {
 const std::string& Case::text_after_overrides() const { return shared_->text; }
 const std::string& Case::file() const { return shared_->file; }
 
+std::map<std::string, std::string> Case::values_text() const {
+  std::map<std::string, std::string> out;
+  for (const auto& [path, e] : shared_->values)
+    if (!std::holds_alternative<std::monostate>(e.value)) out[path] = format_value(e.value);
+  for (const auto& [path, n] : shared_->counts) out[path + "[]"] = std::to_string(n);
+  return out;
+}
+
 std::string Case::path_of(const std::string& key) const {
   const auto& e = entry(*this, key);
   std::filesystem::path p(text(key));

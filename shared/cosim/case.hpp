@@ -150,6 +150,9 @@ class Case {
   /// The case text after overrides: what every output file stores as its `case` attribute.
   const std::string& text_after_overrides() const;
   const std::string& file() const;
+  /// Every key's value (given or default) as text, by instance path ("dem.body[0].mass"), and the
+  /// count of each array of tables ("dem.body[]" -> "3"): what two cases are compared by.
+  std::map<std::string, std::string> values_text() const;
   /// The text of a key naming a file (dem.particles.file), resolved relative to the folder of the
   /// case file that wrote it (a base case's folder for a key from the base).
   std::string path_of(const std::string& key) const;

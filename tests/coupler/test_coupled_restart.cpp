@@ -223,7 +223,8 @@ TEST_F(Restart, RefusesWhatItCannotContinue) {
   // another case (only run.end_time may change)
   r = sh(restart_cmd("ref", "--set flume.wave.height=0.07"));
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("of another case"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("of another case: flume.wave.height = 0.07 (the checkpoint's: "), std::string::npos)
+      << r.output;  // the key that differs, with both values
   // a damaged checkpoint, named
   std::filesystem::copy(kOut + "/ref", kOut + "/damaged", std::filesystem::copy_options::recursive);
   std::string newest;
