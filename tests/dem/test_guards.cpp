@@ -7,6 +7,8 @@
 //   with exit 1 before it writes one (dem.h5 stays readable and finite).
 #include <gtest/gtest.h>
 
+#include "../common/scratch.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -23,7 +25,7 @@ namespace {
 using namespace dem;
 
 const std::string kSrc = COSIM_SOURCE_DIR, kBin = COSIM_BIN_DIR;
-const std::string kOut = std::filesystem::temp_directory_path() / ("dem_guards_" + std::to_string(getpid()));
+const std::string kOut = cosim::test::scratch_dir("dem_guards").string();
 
 PairLaw law() {
   PairLaw L = table1_rubble_rubble();  // k_n 6.2e3 N/m

@@ -2,6 +2,8 @@
 // allowed range); --set overrides are type-checked as if written in the file.
 #include <gtest/gtest.h>
 
+#include "../common/scratch.hpp"
+
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
@@ -218,7 +220,7 @@ TEST(Schema, FullSchemaDescribesEveryKey) {
 
 TEST(CaseFile, StartsFromABaseCase) {
   namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / ("cosim_test_base_" + std::to_string(getpid()));
+  fs::path dir = cosim::test::scratch_dir("cosim_test_base");
   fs::create_directories(dir);
   std::ofstream(dir / "base.toml") << kGood;
   std::ofstream(dir / "derived.toml") << "base = \"base.toml\"\n[flume.grid]\nrefine = 3\n\n[[flume.probe]]\nx = 9.0\n";

@@ -3,6 +3,8 @@
 // and checks the whole case before it starts anything.
 #include <gtest/gtest.h>
 
+#include "../common/scratch.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 #include "../common/run_command.hpp"
@@ -21,7 +23,7 @@ Result run(const std::string& args) {
 }
 
 std::string write_case(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / ("cosim_test_cli_" + std::to_string(getpid()));
+  fs::path dir = cosim::test::scratch_dir("cosim_test_cli");
   fs::create_directories(dir);
   std::ofstream(dir / name) << text;
   return (dir / name).string();

@@ -2,9 +2,11 @@
 // with SIGKILL mid-run leaves a file that opens (with our reader and with h5py) and holds every
 // row up to its last flush.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "../common/scratch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -19,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("cosim_test_h5_" + std::to_string(getpid()));
+  fs::path dir = cosim::test::scratch_dir("cosim_test_h5");
   fs::create_directories(dir);
   return dir / name;
 }

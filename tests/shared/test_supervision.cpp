@@ -2,10 +2,12 @@
 // both files stay readable, and the coupler exits 1 naming the side; SIGTERM and Ctrl-C stop both
 // with every file flushed and exit 143 and 130.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "../common/scratch.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -66,7 +68,7 @@ struct Coupled {
 
 Coupled start(const std::string& name) {
   Coupled c;
-  c.dir = fs::temp_directory_path() / ("cosim_supervision_" + name + "_" + std::to_string(getpid()));
+  c.dir = cosim::test::scratch_dir("cosim_supervision_" + name);
   fs::remove_all(c.dir);
   fs::create_directories(c.dir);
   std::ofstream(c.dir / "endless.toml") << kEndless;
