@@ -39,7 +39,11 @@ echo "== building (build/, Release)"
 if [[ ! -f build/build.ninja ]]; then
   cmake --preset release >/dev/null
 fi
-cmake --build --preset release -j "$(nproc)"
+if [[ $what == run ]]; then  # the three programs only: the tests are built by `test`
+  cmake --build --preset release -j "$(nproc)" --target coupler flume dem
+else
+  cmake --build --preset release -j "$(nproc)"
+fi
 
 if [[ $what == test ]]; then
   echo "== tests: labels unit and quick (the long ones: ctest --test-dir build -L verification)"
