@@ -158,9 +158,10 @@ TEST_F(Restart, ImplicitSchemeContinuesToTheSameCaissonMotion) {
 // per-step scratch sized with them.
 TEST_F(Restart, ExtendedPaperCaseContinuesToTheSameCaissonMotion) {
   const std::string paper = kSrc + "/cases/takayama2004.toml";
-  // one checkpoint, after window 45 (t = 0.031 s): before the windows that the first run's end
+  // one checkpoint, after window 45 (t = 0.031 s at 1 ms windows): before the windows that the first run's end
   // shapes (its last ones are shared out so that none is a sliver), which a longer run does not take
-  const std::string sets = " --quiet --set coupling.checkpoint_interval=45 --set output.flush_interval=0.2";
+  const std::string sets =
+      " --quiet --set coupling.checkpoint_interval=45 --set output.flush_interval=0.2 --set coupling.max_window=0.001";
   auto run = [&](const std::string& out, double end) {
     std::filesystem::remove_all(kOut + "/" + out);
     return sh(kBin + "/coupler run " + paper + " --out " + kOut + "/" + out + sets +
