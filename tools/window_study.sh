@@ -8,11 +8,12 @@
 #   tools/window_study.sh [--case cases/takayama2004.toml] [--out runs/window_study] [--bin build/bin]
 #                         [--from 18] [--to 20.6] [--set KEY=VALUE]... [SETTING]...
 #
-# A SETTING is NAME:KEY=VALUE,KEY=VALUE (the branch's overrides); without any, the ones below.
+# A SETTING is NAME:KEY=VALUE;KEY=VALUE (the branch's overrides, ';' between them: a value may hold
+# commas); without any, the ones below (the case's own numerics and others around them).
 # --set goes to every run (the base too). Each run keeps its folder; a rerun skips finished ones.
-# A branch repeats the base to the bit up to its checkpoint: "parallel-1ms" (the case's own
-# numerics) is the base continued, the reference against which a round-off change is measured
-# ("extrapolated-guess" = the same with the pressure solve's tolerance moved, a perturbation).
+# A branch repeats the base to the bit up to its checkpoint; "parallel-2ms" (the case's own
+# numerics) is the base continued, and "parallel-2ms-tol1e-10" the same with the pressure solve's
+# tolerance moved: a perturbation of round-off size, the scatter the others are to be read against.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 case_file="cases/takayama2004.toml" out="runs/window_study" bin="$here/build/bin" from=18 to=20.6
@@ -35,10 +36,13 @@ if ((${#settings[@]} == 0)); then
     "parallel-0.25ms:coupling.max_window=0.00025"
     "parallel-0.5ms:coupling.max_window=0.0005"
     "parallel-1ms:coupling.max_window=0.001"
-    "parallel-1ms-tol1e-9:coupling.max_window=0.001,flume.solver.tolerance=1e-9"
     "parallel-2ms:coupling.max_window=0.002"
-    "implicit-1ms:coupling.scheme=implicit,coupling.added_mass=[0,0,0],coupling.max_window=0.001"
-    "implicit-2ms:coupling.scheme=implicit,coupling.added_mass=[0,0,0],coupling.max_window=0.002"
+    "parallel-2ms-tol1e-10:coupling.max_window=0.002;flume.solver.tolerance=1e-10"
+    "parallel-1ms-no-sideways-added-mass:coupling.max_window=0.001;coupling.added_mass=[0,1000,5]"
+    "parallel-2ms-no-sideways-added-mass:coupling.max_window=0.002;coupling.added_mass=[0,1000,5]"
+    "serial-1ms:coupling.scheme=serial;coupling.max_window=0.001"
+    "implicit-1ms:coupling.scheme=implicit;coupling.added_mass=[0,0,0];coupling.max_window=0.001"
+    "implicit-2ms:coupling.scheme=implicit;coupling.added_mass=[0,0,0];coupling.max_window=0.002"
   )
 fi
 cd "$here"
@@ -61,7 +65,7 @@ for s in "${settings[@]}"; do
   if [[ -f "$dir/.done" ]]; then echo "== $name: done before, kept"; continue; fi
   rm -rf "$dir"
   over=()
-  IFS=',' read -ra kv <<< "$keys"
+  IFS=';' read -ra kv <<< "$keys"
   for k in "${kv[@]}"; do over+=(--set "$k"); done
   echo "== $name: ${over[*]}"
   t0=$SECONDS
