@@ -32,7 +32,10 @@ std::string describe(const AddedMass& a, const std::string& scheme, double coupl
   if (scheme == "implicit")
     meaning = "the implicit scheme is not limited by it";
   else if (a.ratio() <= 1)
-    meaning = "below 1: the explicit exchange is stable horizontally";
+    meaning = fmt::format(
+        "below 1 in still water; waves breaking on the front face raise it (the paper's case: about 300 kg/m, "
+        "README coupler), which coupling.added_mass[0] = {:g} guards against",
+        coupling_added_x);
   else
     meaning = fmt::format(
         "above 1: the explicit exchange is unstable horizontally unless coupling.added_mass[0] = {:g} exceeds "
