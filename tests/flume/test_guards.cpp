@@ -89,6 +89,28 @@ TEST(FlumeGuards, NonFiniteRightHandSideReturnsAtOnce) {
   EXPECT_EQ(st.iterations, 0);
 }
 
+TEST(FlumeGuards, AnOpenTopLetsInAirNotWater) {
+  // The dam-break column reaching the top of the tank (y = 0.4672 m) under an open top: as it
+  // falls, the top faces above it draw in. What comes in must be air. With the top row's own F
+  // taken as the inflow's (the default of a side), the falling column poured water in from the
+  // atmosphere: +3.2 m^2 per m in the paper's one-way run after 26 s. The tank's other sides are
+  // walls, so the water volume must stay the initial one to round-off while air flows in.
+  Flume fl(test::case_config("cases/verification/dambreak.toml",
+                             {"flume.grid.refine=1", "flume.boundary.top=open", "flume.initial_box[0].y1=0.4672"}));
+  const double v0 = fl.water_volume();
+  double drawn_in = 0;  // air volume drawn in through the top: the top faces' inflow
+  const Grid& g = fl.grid();
+  for (int k = 0; k < 40; ++k) {
+    fl.step();
+    for (int i = 0; i < g.nx; ++i) drawn_in += std::max(0.0, -fl.fields().v[g.fy(i, g.ny)]) * g.dx[i] * fl.last().dt;
+  }
+  std::printf("after %.3f s: water volume %.12g m^2 (initial %.12g), inflow %.3g m^2, air drawn in %.3g m^2\n",
+              fl.time(), fl.water_volume(), v0, fl.inflow_total(), drawn_in);
+  EXPECT_GT(drawn_in, 1e-4);  // the column has fallen: the top did draw in
+  EXPECT_NEAR(fl.inflow_total(), 0.0, 1e-12);
+  EXPECT_NEAR(fl.water_volume(), v0, 1e-9 * v0);
+}
+
 TEST(FlumeGuards, NaNInTheStateStopsTheStepNamingTheCell) {
   Flume fl(test::case_config("cases/verification/dambreak.toml", {"flume.grid.refine=1"}));
   for (int k = 0; k < 5; ++k) fl.step();
