@@ -339,7 +339,6 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
   double rz = dot(r_, z_);
   double best = kInfinity;
   int best_it = 0;
-  double restart_residual = kInfinity;
   for (int it = 1; it <= max_iter; ++it) {
     A.apply(s_.data(), q_.data());
     const double alpha = rz / dot(s_, q_);
@@ -362,10 +361,16 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
     if (st.residual < 0.5 * best) {
       best = st.residual, best_it = it;
     } else if (it - best_it >= stall_iterations()) {
-      // Stalled. Measured on 8.4 million cells: CG's recursive residual stops at 5.2e-10 while
-      // b - A p is 1.2e-9 and the round-off floor 2.9e-9: nothing more is to be had. Below
-      // kFloorFactor x the floor the solve is done; above it CG restarts from b - A p, once per
-      // halving of the residual.
+      // No halving for a while: look at b - A p. Measured on 8.4 million cells: CG's recursive
+      // residual stops at 5.2e-10 while b - A p is 1.2e-9 and the round-off floor 2.9e-9: nothing
+      // more is to be had, and below kFloorFactor x the floor the solve is done. Where the
+      // recursive residual has drifted from b - A p (by more than 2x) CG restarts from b - A p.
+      // Otherwise CG is only slow (an air pocket under water: a block of cells coupled a
+      // thousand times more strongly to each other than to the water around them, whose mean
+      // pressure no smoother reaches; 89 iterations to 1e-8 on the breaking crest at 30.36 s of
+      // the paper's one-way run) and goes on: a restart would throw away what it has learnt.
+      const double recursive = st.residual;
+      const std::vector<double> r_kept = r_;
       rr = true_residual(A, b, p);
       st.residual = std::sqrt(rr) / bnorm;
       if (st.residual <= tol) return finish();
@@ -374,21 +379,20 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
         st.at_floor = true;
         return finish();
       }
-      if (!(st.residual < 0.5 * restart_residual))
-        throw std::runtime_error(
-            fmt::format("pressure solve ({}) stalled at a relative residual of {:.3g} after {} "
-                        "iterations, above flume.solver.tolerance = {:.3g} and {:.0f} x the "
-                        "round-off floor {:.3g}",
-                        kind_, st.residual, it, tol, kFloorFactor, st.floor));
-      ++st.restarts;
-      restart_residual = best = st.residual;
       best_it = it;
-      precondition(A, r_.data(), z_.data());
-      for_rows(A.ny, N, [&](int j) {
-        std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
-      });
-      rz = dot(r_, z_);
-      continue;
+      if (st.residual <= 2 * recursive) {
+        best = recursive;
+        r_ = r_kept;  // CG's own residual, with the search direction it belongs to
+      } else {
+        ++st.restarts;
+        best = st.residual;
+        precondition(A, r_.data(), z_.data());
+        for_rows(A.ny, N, [&](int j) {
+          std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
+        });
+        rz = dot(r_, z_);
+        continue;
+      }
     }
     precondition(A, r_.data(), z_.data());
     const double rz_new = dot(r_, z_);

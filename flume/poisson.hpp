@@ -53,8 +53,9 @@ class PoissonSolver {
   /// when A is singular. When CG's residual stops falling (no halving in stall_iterations()), b - A p
   /// is computed: within kFloorFactor x the round-off floor eps || |A| |p| + |b| || the solve is as
   /// good as doubles allow and is accepted (`at_floor`, for the caller to log: a tolerance that a
-  /// large grid cannot reach is not the user's error); above it CG restarts from b - A p, and
-  /// throws std::runtime_error when a restart has not halved the residual, as at max_iter. A
+  /// large grid cannot reach is not the user's error); above it CG restarts from b - A p when its
+  /// recursive residual has drifted more than 2x from it, and otherwise goes on (slow, not stuck);
+  /// it throws std::runtime_error at max_iter. A
   /// non-finite residual returns at once with `finite` false.
   /// Iterations without a halving of the residual that make a stall: 10 with the multigrid
   /// preconditioner (it halves the residual every iteration or two), 200 with Jacobi (whose
