@@ -76,3 +76,39 @@ TEST_P(PoissonCase, SolversAgreeAndConverge) {
 INSTANTIATE_TEST_SUITE_P(ClosedAndOpen, PoissonCase, ::testing::Values(false, true));
 
 TEST(Poisson, UnknownSolverIsRefused) { EXPECT_THROW(PoissonSolver("sor"), std::invalid_argument); }
+
+TEST(Poisson, AirPocketsUnderWaterSlowTheSolveButDoNotStopIt) {
+  // Twenty air pockets in the water of a 128 x 96 tank (test::bubbly_water): each is a block of
+  // cells coupled a thousand times more strongly to each other than to the water around it, a
+  // mode that no smoother or geometric aggregate reaches. MG-CG needs 8 iterations for 1e-8
+  // without the pockets and 26 to 32 with them (measured, seeds 1..4), with the residual
+  // standing still for 10 and more iterations on the way: that must not be taken for a stall (it
+  // stopped the paper's one-way run at 30.36 s). Checked: b - A p against the tolerance (2x: the
+  // solve stops on CG's own estimate).
+  const int nx = 128, ny = 96;
+  int most = 0;
+  for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    const Stencil A = test::bubbly_water(nx, ny, 20, seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> U(-1, 1);
+    std::vector<double> b(nx * ny), p(nx * ny, 0.0);
+    for (auto& x : b) x = U(rng);
+    PoissonSolver mg("mg-cg");
+    const SolveStats st = mg.solve(A, b, p, 1e-8, 500);
+    std::printf("seed %u: %d iterations, %d restarts, residual %.2e\n", seed, st.iterations, st.restarts,
+                residual(A, b, p));
+    most = std::max(most, st.iterations);
+    EXPECT_LE(residual(A, b, p), 2e-8);
+  }
+  EXPECT_GT(most, 20);  // the pockets do slow it: the scene tests what it says
+  // the same tank without pockets
+  const Stencil A = test::bubbly_water(nx, ny, 0, 1);
+  std::vector<double> b(nx * ny, 0.0), p(nx * ny, 0.0);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (auto& x : b) x = U(rng);
+  PoissonSolver mg("mg-cg");
+  const SolveStats st = mg.solve(A, b, p, 1e-8, 500);
+  std::printf("no pockets: %d iterations\n", st.iterations);
+  EXPECT_LE(st.iterations, 12);
+}
