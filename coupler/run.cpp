@@ -169,6 +169,9 @@ constexpr const char* kRestartMayChange[] = {"run.end_time",
                                              "coupling.heartbeat_timeout",
                                              "flume.solver.tolerance",
                                              "flume.solver.threads",
+                                             "flume.time.cfl",
+                                             "flume.time.cfl_air",
+                                             "flume.time.dt_max",
                                              "dem.threads"};
 
 Restart find_restart(const cosim::Case& c, const std::filesystem::path& run_dir) {

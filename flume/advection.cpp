@@ -47,7 +47,7 @@ class Advection final : public MomentumTerm {
   bool scaled_in_pores() const override { return false; }
 
   double max_dt(const Flume& fl) const override {
-    const double co = fl.courant_rate();  // Courant number per unit dt
+    const double co = fl.courant_limit_rate();  // Courant number per unit dt, air faces weighted
     return co > 0 ? fl.config().numerics.cfl / co : std::numeric_limits<double>::infinity();
   }
 

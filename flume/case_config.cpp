@@ -137,6 +137,7 @@ Config config_from_case(const cosim::Case& c) {
   const Extent ey{cfg.grid.y.front().x0, cfg.grid.y.back().x1, "y", "flume.grid.y"};
   Numerics& n = cfg.numerics;
   n.cfl = c.real("flume.time.cfl");
+  n.cfl_air = c.real("flume.time.cfl_air") > 0 ? c.real("flume.time.cfl_air") : n.cfl;
   n.dt_initial = c.real("flume.time.dt_initial");
   n.dt_max = c.real("flume.time.dt_max");
   n.dt_growth = c.real("flume.time.dt_growth");

@@ -67,7 +67,7 @@ void Flume::checkpoint(cosim::Archive& a) {
     io_sized(a, fmt::format("sides/{}", kSide[k]), s);
     if (!a.writing()) sides_[k]->set_state(s);
   }
-  courant_rate_ = -1;
+  courant_rate_ = courant_limit_rate_ = -1;
 }
 
 }  // namespace flume

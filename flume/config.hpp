@@ -110,6 +110,7 @@ struct CaissonSpec {
 
 struct Numerics {
   double cfl = 0.5;            // per-direction Courant number limit (<= 0.5 keeps 0 <= F <= 1)
+  double cfl_air = 0.5;        // the same on a face between two cells of air (F < kAirF); = cfl unless set
   double dt_initial = 1e-4;    // s, first step
   double dt_max = 0.01;        // s
   double dt_growth = 1.1;      // largest ratio of one step to the previous

@@ -197,7 +197,7 @@ void Flume::install_geometry(Geometry&& geo, std::array<int, 2> shift) {
   face_volumes();
   mark_plain_cells();
   if (wave_source_) wave_source_ = std::make_unique<WaveSource>(grid_, ap_, cfg_);
-  courant_rate_ = -1;
+  courant_rate_ = courant_limit_rate_ = -1;
 }
 
 bool Flume::follow_caisson(const std::array<double, 3>& displacement) {
@@ -350,7 +350,7 @@ void Flume::recut(int di, int dj) {
     correct(dt_prev_);
     f_.p = p;
     log_ = keep;
-    courant_rate_ = -1;
+    courant_rate_ = courant_limit_rate_ = -1;
   }
   const double dV = water_volume() - V0;
   recut_total_ += dV;
@@ -418,7 +418,7 @@ void Flume::restore_state() {
   src_cell_ = s.src_cell, src_rate_ = s.src_rate;
   log_ = s.log;
   for (int k = 0; k < 4; ++k) sides_[k]->set_state(s.sides[k]);
-  courant_rate_ = -1;
+  courant_rate_ = courant_limit_rate_ = -1;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -455,7 +455,7 @@ void Flume::step() {
   project(dt);
   f_.p_last.swap(p_step_);
   correct(dt);
-  courant_rate_ = -1;  // new velocities
+  courant_rate_ = courant_limit_rate_ = -1;  // new velocities
   t_ += dt;
   ++log_.step;
   log_.t = t_;
@@ -980,8 +980,10 @@ double Flume::water_volume() const {
   });
 }
 
-double Flume::courant(double dt) const {
+double Flume::courant(double dt, double air_weight) const {
   const Grid& g = grid_;
+  const auto& F = f_.F;
+  auto air = [&](int c) { return F[c] < kAirF; };
   // The open fraction of a tiny cut cell is floored so that it does not stop the run (clipping,
   // which is logged, catches what it lets through).
   auto vol = [&](int i, int j, double h) { return std::max(ap_.Vc[g.c(i, j)], 0.2) * h; };
@@ -992,9 +994,10 @@ double Flume::courant(double dt) const {
       const double a = std::abs(f_.u[k]) * ap_.Ax[k];
       if (a == 0) continue;
       double h = kInf;
-      if (i > 0) h = std::min(h, vol(i - 1, j, g.dx[i - 1]));
-      if (i < g.nx) h = std::min(h, vol(i, j, g.dx[i]));
-      co = std::max(co, a / h);
+      bool in_air = true;
+      if (i > 0) h = std::min(h, vol(i - 1, j, g.dx[i - 1])), in_air = in_air && air(g.c(i - 1, j));
+      if (i < g.nx) h = std::min(h, vol(i, j, g.dx[i])), in_air = in_air && air(g.c(i, j));
+      co = std::max(co, (in_air ? air_weight : 1.0) * a / h);
     }
     return co;
   });
@@ -1005,9 +1008,10 @@ double Flume::courant(double dt) const {
       const double a = std::abs(f_.v[k]) * ap_.Ay[k];
       if (a == 0) continue;
       double h = kInf;
-      if (j > 0) h = std::min(h, vol(i, j - 1, g.dy[j - 1]));
-      if (j < g.ny) h = std::min(h, vol(i, j, g.dy[j]));
-      co = std::max(co, a / h);
+      bool in_air = true;
+      if (j > 0) h = std::min(h, vol(i, j - 1, g.dy[j - 1])), in_air = in_air && air(g.c(i, j - 1));
+      if (j < g.ny) h = std::min(h, vol(i, j, g.dy[j])), in_air = in_air && air(g.c(i, j));
+      co = std::max(co, (in_air ? air_weight : 1.0) * a / h);
     }
     return co;
   });

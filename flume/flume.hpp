@@ -80,7 +80,7 @@ class Flume {
   const Grid& grid() const { return grid_; }
   const Fields& fields() const { return f_; }
   Fields& fields() {
-    courant_rate_ = -1;  // the caller may change the velocities
+    courant_rate_ = courant_limit_rate_ = -1;  // the caller may change the velocities
     return f_;
   }
   const Apertures& apertures() const { return ap_; }
@@ -171,12 +171,22 @@ class Flume {
   void cell_velocity(std::vector<double>& uc, std::vector<double>& vc) const;
   /// Stable dt of every term now; index as limit_names(). Used by limit_dt and for a fixed dt.
   std::vector<double> stability_limits() const;
-  /// Largest face Courant number |u| dt A / (Vc dx) for this dt (both directions).
-  double courant(double dt) const;
-  /// courant(1.0), scanned once per step (the CFL limit and the step's log both need it).
+  /// Largest face Courant number |u| dt A / (Vc dx) for this dt (both directions), a face between
+  /// two cells of air (F < kAirF) counted at air_weight times its own.
+  double courant(double dt, double air_weight = 1.0) const;
+  static constexpr double kAirF = 1e-6;
+  /// courant(1.0), scanned once per step (the step's log).
   double courant_rate() const {
     if (courant_rate_ < 0) courant_rate_ = courant(1.0);
     return courant_rate_;
+  }
+  /// The Courant number per unit dt that the CFL limit holds at numerics.cfl: air faces weighted by
+  /// cfl / cfl_air (the same scan as courant_rate() when the two limits are equal).
+  double courant_limit_rate() const {
+    const Numerics& n = cfg_.numerics;
+    if (n.cfl_air == n.cfl) return courant_rate();
+    if (courant_limit_rate_ < 0) courant_limit_rate_ = courant(1.0, n.cfl / n.cfl_air);
+    return courant_limit_rate_;
   }
 
   /// Mass flux (kg s^-1 per unit width, signed along +x / +y) through every x-face / y-face in
@@ -255,7 +265,8 @@ class Flume {
   // cells whose 3 x 3 neighbourhood is open: the density filter's fast path (built with it only)
   std::vector<unsigned char> filter_plain_;
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
-  mutable double courant_rate_ = -1;  // courant(1.0) of the current velocities; < 0: not yet scanned
+  mutable double courant_rate_ = -1;        // courant(1.0) of the current velocities; < 0: not yet scanned
+  mutable double courant_limit_rate_ = -1;  // courant_limit_rate(), the same way
   bool first_ = true;
   StepLog log_;
   struct SavedState;

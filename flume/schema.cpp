@@ -24,6 +24,11 @@ void declare_flume_keys(Schema& s) {
   s.section("flume.time", "Time step: adaptive from the stability limits of every term, or fixed.", false);
   s.real("flume.time.cfl", 0.5, "-", Range{0.0, 0.5, true, false},
          "Courant number limit per direction, |u| dt / dx (open fractions included); <= 0.5 keeps 0 <= F <= 1.");
+  s.real("flume.time.cfl_air", 0.0, "-", Range::closed(0.0, 0.5),
+         "Courant number limit on the faces between two cells of air (F below 1e-6 on both sides); 0: "
+         "flume.time.cfl. No water crosses such a face in the step, so the VOF sweeps stay bounded up to 0.5, and "
+         "the air's advection is stable to 0.5 per direction: a cfl below 0.5 chosen for the water's accuracy "
+         "need not hold the step to the air's spurious jets above a breaking crest.");
   s.real("flume.time.dt_initial", 1e-4, "s", Range::positive(), "First time step (adaptive dt).");
   s.real("flume.time.dt_max", 0.01, "s", Range::positive(), "Largest time step (adaptive dt).");
   s.real("flume.time.dt_growth", 1.1, "-", Range::closed(1.0, 2.0),

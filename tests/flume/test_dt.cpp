@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <utility>
 #include <vector>
 
 #include "cosim/errors.hpp"
@@ -47,51 +49,79 @@ namespace {
 // face's flux |u| A h dt sweeps out, over the open area Vc dx dy of the smaller adjacent cell:
 // |u| A dt / (Vc dx) along x, |v| A dt / (Vc dy) along y. A cut cell's open fraction counts at
 // 0.2 at least (README, "Known limits": the limit floors it so that a sliver does not stop the run).
-double courant_of_step(const Flume& fl, const std::vector<double>& u, const std::vector<double>& v, double dt) {
+// Two maxima: over the faces with water on a side, and over the faces between two cells of air
+// (F < 1e-6 on both sides, from the F the step starts from), which flume.time.cfl_air holds.
+struct StepCourant {
+  double water = 0, air = 0;
+};
+StepCourant courant_of_step(const Flume& fl, const std::vector<double>& u, const std::vector<double>& v,
+                            const std::vector<double>& F, double dt) {
   const Grid& g = fl.grid();
   const Apertures& ap = fl.apertures();
   auto open = [&](int i, int j) { return std::max(ap.Vc[g.c(i, j)], 0.2); };
-  double co = 0;
+  StepCourant co;
+  auto face = [&](double speed, double A, std::initializer_list<std::pair<int, double>> sides) {
+    bool air = true;
+    double c = 0;
+    for (auto [cell, h] : sides) {
+      if (cell < 0) continue;
+      air = air && F[std::size_t(cell)] < 1e-6;
+      c = std::max(c, speed * A * dt / (open(cell % g.nx, cell / g.nx) * h));
+    }
+    (air ? co.air : co.water) = std::max(air ? co.air : co.water, c);
+  };
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i <= g.nx; ++i) {
       const int f = g.fx(i, j);
       if (ap.Ax[f] == 0) continue;
-      for (int ic : {i - 1, i})
-        if (ic >= 0 && ic < g.nx) co = std::max(co, std::abs(u[f]) * ap.Ax[f] * dt / (open(ic, j) * g.dx[ic]));
+      face(std::abs(u[f]), ap.Ax[f],
+           {{i > 0 ? g.c(i - 1, j) : -1, i > 0 ? g.dx[i - 1] : 0.0},
+            {i < g.nx ? g.c(i, j) : -1, i < g.nx ? g.dx[i] : 0.0}});
     }
   for (int j = 0; j <= g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const int f = g.fy(i, j);
       if (ap.Ay[f] == 0) continue;
-      for (int jc : {j - 1, j})
-        if (jc >= 0 && jc < g.ny) co = std::max(co, std::abs(v[f]) * ap.Ay[f] * dt / (open(i, jc) * g.dy[jc]));
+      face(std::abs(v[f]), ap.Ay[f],
+           {{j > 0 ? g.c(i, j - 1) : -1, j > 0 ? g.dy[j - 1] : 0.0},
+            {j < g.ny ? g.c(i, j) : -1, j < g.ny ? g.dy[j] : 0.0}});
     }
   return co;
 }
 
-// Runs `steps` steps of a case and checks every step's Courant number, computed from the velocities
-// before the step, against the case's cfl; on the steps the Courant limit set, it must equal cfl
-// (the step as long as allowed). Returns the number of those steps.
-int check_courant(const Config& cfg, int steps) {
+// Runs `steps` steps of a case and checks every step's Courant numbers, computed from the
+// velocities before the step, against the case's cfl (faces with water) and cfl_air (faces
+// between two cells of air); on the steps the Courant limit set, one of the two must equal its
+// limit (the step as long as allowed). Returns the number of those steps; `air_set` counts the
+// ones the air faces set.
+int check_courant(const Config& cfg, int steps, int* air_set = nullptr) {
   Flume fl(cfg);
   const Flume& cf = fl;  // read through the const accessors: they leave the solver's state alone
-  const double cfl = cfg.numerics.cfl;
-  int limited = 0;
-  double largest = 0;
+  const double cfl = cfg.numerics.cfl, cfl_air = cfg.numerics.cfl_air;
+  int limited = 0, by_air = 0;
+  double largest = 0, largest_air = 0;
   for (int n = 0; n < steps; ++n) {
-    const std::vector<double> u = cf.fields().u, v = cf.fields().v;
+    const std::vector<double> u = cf.fields().u, v = cf.fields().v, F = cf.fields().F;
     fl.step();
     const StepLog& s = cf.last();
-    const double co = courant_of_step(cf, u, v, s.dt);
-    largest = std::max(largest, co);
-    EXPECT_LE(co, cfl * (1 + 1e-12)) << "step " << s.step << ", t = " << s.t;
+    const StepCourant co = courant_of_step(cf, u, v, F, s.dt);
+    largest = std::max(largest, co.water);
+    largest_air = std::max(largest_air, co.air);
+    EXPECT_LE(co.water, cfl * (1 + 1e-12)) << "step " << s.step << ", t = " << s.t;
+    EXPECT_LE(co.air, cfl_air * (1 + 1e-12)) << "step " << s.step << ", t = " << s.t;
     if (cf.limit_names()[std::size_t(s.limit)] == "cfl") {
       ++limited;
-      EXPECT_NEAR(co, cfl, 1e-12 * cfl) << "step " << s.step << ": the Courant limit set dt";
+      const bool air = co.air / cfl_air > co.water / cfl;
+      by_air += air;
+      EXPECT_NEAR(std::max(co.water / cfl, co.air / cfl_air), 1.0, 1e-12)
+          << "step " << s.step << ": the Courant limit set dt";
     }
   }
-  std::printf("%d steps to t = %.4f s: largest Courant number %.15f (cfl %.3g), %d steps set by the Courant limit\n",
-              steps, cf.time(), largest, cfl, limited);
+  std::printf(
+      "%d steps to t = %.4f s: largest Courant number %.15f with water (cfl %.3g), %.15f in air (cfl_air "
+      "%.3g), %d steps set by the Courant limit, %d of them by air faces\n",
+      steps, cf.time(), largest, cfl, largest_air, cfl_air, limited, by_air);
+  if (air_set) *air_set = by_air;
   return limited;
 }
 }  // namespace
@@ -121,4 +151,20 @@ TEST(TimeStep, AdaptiveDtStartsAtTheInitialStepAndGrowsAtMostByTheCap) {
 TEST(TimeStep, CourantNumberFromTheVelocitiesStaysAtOrBelowCfl) {
   EXPECT_GT(check_courant(test::case_config("cases/verification/dambreak.toml", {"flume.grid.refine=1"}), 150), 10);
   EXPECT_GT(check_courant(test::case_config("cases/verification/dambreak_bed.toml"), 150), 10);
+}
+
+// flume.time.cfl_air: the faces between two cells of air are held to their own limit, the faces
+// with water to cfl. In the dam break the air beside the falling column and above the front
+// moves a little faster than the water: at cfl 0.4 and cfl_air 0.35 the air faces set 80 of the
+// 258 steps the Courant limit sets (measured), the faces with water the others, each face at or
+// below its own limit (at cfl 0.2 and cfl_air 0.5 the water sets them all).
+TEST(TimeStep, AirFacesHaveTheirOwnCourantLimit) {
+  int by_air = 0;
+  const int limited =
+      check_courant(test::case_config("cases/verification/dambreak.toml",
+                                      {"flume.grid.refine=1", "flume.time.cfl=0.4", "flume.time.cfl_air=0.35"}),
+                    300, &by_air);
+  EXPECT_GT(limited, 10);
+  EXPECT_GT(by_air, 10);
+  EXPECT_LT(by_air, limited);  // the water set the others
 }
