@@ -23,6 +23,10 @@ void GrowthWatch::checkpoint(cosim::Archive& a) {
   change_[0] = change[0], change_[1] = change[1], t_[0] = t[0], t_[1] = t[1];
   a.io("first_change", first_change_), a.io("first_t", first_t_), a.io("last_change", last_change_);
   a.io("fed", fed_), a.io("run", run_), a.io("span", span_);
+  if (a.writing() || a.has("slow_run")) {  // not in checkpoints written before the slow watch
+    a.io("slow_first_change", slow_first_change_), a.io("slow_first_t", slow_first_t_);
+    a.io("slow_run", slow_run_), a.io("slow_span", slow_span_), a.io("slow_changes", slow_changes_);
+  }
 }
 
 void Coordinator::checkpoint(cosim::Archive& a) {

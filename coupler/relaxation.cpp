@@ -33,27 +33,51 @@ std::optional<std::string> GrowthWatch::feed(double t_end, double dt, const Moti
   const double change = motion_norm(d, L_);
   last_ = velocity;
   if (fed_++ >= 2) {  // d_{n-2} is known from the third window on
-    const bool grows = change >= kFactor * kFactor * change_[1] && change > kFloor * g_ * dt;
-    if (!grows) {
-      run_ = 0;
-    } else if (run_++ == 0) {
-      first_change_ = change_[1], first_t_ = t_[1], span_ = 0;
-    }
-    span_ += 2 * (run_ == 1) + (run_ > 1);
+    auto count = [&](double factor, double floor, int& run, int& span, double& first_change, double& first_t) {
+      const bool grows = change >= factor * factor * change_[1] && change > floor * g_ * dt;
+      if (!grows) {
+        run = 0;
+      } else if (run++ == 0) {
+        first_change = change_[1], first_t = t_[1], span = 0;
+      }
+      span += 2 * (run == 1) + (run > 1);
+    };
+    count(kFactor, kFloor, run_, span_, first_change_, first_t_);
+    count(kSlowFactor, kSlowFloor, slow_run_, slow_span_, slow_first_change_, slow_first_t_);
+    if (slow_run_ == 0)
+      slow_changes_.clear();
+    else if (slow_changes_.size() < 4096)
+      slow_changes_.push_back(change);
   }
   change_[1] = change_[0], t_[1] = t_[0];
   change_[0] = change, t_[0] = t_end;
   last_change_ = change;
   if (windows_ > 0 && run_ >= windows_) return describe(t_end);
+  if (windows_ > 0 && slow_run_ >= kSlowRun * windows_ && slow_growth_is_steady())
+    return describe(t_end, slow_first_change_, slow_first_t_, slow_span_, slow_run_);
   return std::nullopt;
 }
 
+bool GrowthWatch::slow_growth_is_steady() const {
+  // log growth over the second half of the run against the first: 1 for an exponential, below
+  // 0.4 for a power of the time (t^2 from its third window: 0.37)
+  const std::size_t n = slow_changes_.size();
+  if (n < 4 || !(slow_first_change_ > 0)) return false;
+  const double first = slow_first_change_, mid = slow_changes_[n / 2 - 1], last = slow_changes_.back();
+  return std::log(last / mid) >= kSteady * std::log(mid / first);
+}
+
 std::string GrowthWatch::describe(double t_end) const {
-  const double rate = first_change_ > 0 ? std::pow(last_change_ / first_change_, 1.0 / std::max(1, span_)) : INFINITY;
+  return run_ >= 2 || slow_run_ < run_ ? describe(t_end, first_change_, first_t_, span_, run_)
+                                       : describe(t_end, slow_first_change_, slow_first_t_, slow_span_, slow_run_);
+}
+
+std::string GrowthWatch::describe(double t_end, double first_change, double first_t, int span, int run) const {
+  const double rate = first_change > 0 ? std::pow(last_change_ / first_change, 1.0 / std::max(1, span)) : INFINITY;
   return fmt::format(
       "the change of the caisson's velocity between windows grew from {:.3g} m/s (t = {:.6g} s) to {:.3g} m/s (t = "
       "{:.6g} s), x{:.3g} a window, in {} windows in a row",
-      first_change_, first_t_, last_change_, t_end, rate, run_);
+      first_change, first_t, last_change_, t_end, rate, run);
 }
 
 }  // namespace coupler

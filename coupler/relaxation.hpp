@@ -21,6 +21,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cosim {
 class Archive;
@@ -60,15 +61,30 @@ class Aitken {
 /// caisson's acceleration below 0.1 % of g between windows harms nothing, and the packed mound's
 /// stones make that much (measured: 7e-7 to 7.6e-6 m/s a 2 ms window as the first waves came, the
 /// caisson sliding smoothly at 0.7 mm/s: a false alarm at 1e-6 |g| dt).
+///
+/// A slower growth is watched too: by kSlowFactor (1.05) or more a window, again over two
+/// windows, in kSlowRun x `windows` windows in a row (24 by default), counted once the change
+/// exceeds kSlowFloor x |g| dt (a caisson whose acceleration changes by a tenth of g from one
+/// window to the next). Measured: the serial scheme without sideways added mass under the paper's
+/// breaking crest ran away at x1.07 a window, its flume force from 1.4e4 to 1.3e11 N/m in 0.05 s,
+/// unseen by the x1.3 watch until the run failed on its own. A physical push does not grow at a
+/// steady rate for 50 ms: the onset of sliding, an acceleration rising linearly from zero,
+/// grows by (k + 2) / k over two windows, below 1.05^2 from the 20th window on; and the growth
+/// must be steady, as an instability's is: over the second half of the run at least kSteady
+/// (0.7) of the first half's, in logarithms (an acceleration growing as t^2, which can pass the
+/// x1.05 test for 40 windows, gives about 0.4).
 class GrowthWatch {
  public:
   static constexpr double kFactor = 1.3, kFloor = 1e-3;
+  static constexpr double kSlowFactor = 1.05, kSlowFloor = 0.1, kSteady = 0.7;
+  static constexpr int kSlowRun = 4;
   GrowthWatch(int windows, double L, double gravity) : windows_(windows), L_(L), g_(gravity) {}
   /// Feed the velocity at a window's end; returns the finding once the growth has lasted
   /// `windows` windows (nothing while it has not, or when the check is off: windows = 0).
   std::optional<std::string> feed(double t_end, double dt, const Motion& velocity);
   /// Windows of growth in a row so far, and the finding so far (for a side's failure message).
   int run() const { return run_; }
+  int slow_run() const { return slow_run_; }
   std::string describe(double t_end) const;
   /// What it has seen, to or from a checkpoint (coupler/checkpoint.cpp): a continued run takes
   /// the same decision at the same window.
@@ -81,6 +97,12 @@ class GrowthWatch {
   double change_[2] = {0, 0}, t_[2] = {0, 0};  // d and the window's end, one and two windows back
   double first_change_ = 0, first_t_ = 0, last_change_ = 0;
   int fed_ = 0, run_ = 0, span_ = 0;
+  // the slow watch, the same way
+  double slow_first_change_ = 0, slow_first_t_ = 0;
+  int slow_run_ = 0, slow_span_ = 0;
+  std::vector<double> slow_changes_;  // the changes of the slow run so far
+  bool slow_growth_is_steady() const;
+  std::string describe(double t_end, double first_change, double first_t, int span, int run) const;
 };
 
 }  // namespace coupler

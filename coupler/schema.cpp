@@ -29,8 +29,9 @@ void declare_coupling_keys(Schema& s) {
          "implicit: the relaxation of the first update of the first window; Aitken's factor after that.");
   s.integer("coupling.growth_windows", 6, "-", Range::closed(0, 1000),
             "parallel, serial: stop the run when the change of the caisson's velocity between windows has grown "
-            "geometrically (x1.3 or more a window) over this many windows in a row: the added-mass instability of "
-            "the explicit exchange; 0: no check.");
+            "geometrically (x1.3 or more a window) over this many windows in a row, or by x1.05 or more a window "
+            "over four times as many once it exceeds 0.1 g dt: the added-mass instability of the explicit exchange; "
+            "0: no check.");
   s.integer("coupling.checkpoint_interval", 1000, "-", Range::closed(0, 1000000000),
             "Windows between checkpoints (RUN/checkpoints/: flume, dem and coupler state at the end of every this "
             "many-th window; `coupler run CASE --restart RUN/` continues from the last); 0: none. 1000 windows: a "

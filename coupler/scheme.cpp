@@ -215,7 +215,7 @@ WindowReport Coordinator::run_implicit(double t0, double t_end) {
 }
 
 std::string Coordinator::growth_so_far() const {
-  return watch_ && watch_->run() >= 2 ? watch_->describe(last_t_end_) : std::string();
+  return watch_ && (watch_->run() >= 2 || watch_->slow_run() >= 8) ? watch_->describe(last_t_end_) : std::string();
 }
 
 void Coordinator::finish() {

@@ -48,3 +48,4 @@ cosim_add_test(NAME test_coupled_restart SOURCES test_coupled_restart.cpp LIBS c
 target_include_directories(test_coupled_restart PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_coupled_restart PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_coupled_restart coupler flume dem)
+cosim_add_test(NAME test_coupler_growth_watch SOURCES test_growth_watch.cpp LIBS coupler_transport LABELS unit TIMEOUT 60)

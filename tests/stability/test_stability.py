@@ -277,8 +277,21 @@ def light_caisson(a):
           % rc)
     with h5py.File(os.path.join(out, 'dem.h5'), 'r') as f:
         vel = f['/caisson/velocity'][:]
-    vx, vy = np.abs(vel[-50:, 0]).max(), np.abs(vel[-50:, 1]).max()
-    check(vx > 2 * vy, 'it runs away sideways: |u| %.3g m/s against |v| %.3g m/s at the stop' % (vx, vy))
+    # stopped at 0.058 s by the slow watch (x1.17 a window over 24 windows; the x1.3 one stopped it
+    # at 0.06 s): sideways the speed grows x15 and more from one output to the next (10 ms), while
+    # the vertical one, the settling, falls
+    ux, vy = np.abs(vel[-2:, 0]), np.abs(vel[-2:, 1])
+    check(ux[1] > 10 * ux[0] and vy[1] < vy[0], 'it runs away sideways: |u| %.3g -> %.3g m/s, |v| %.3g -> %.3g m/s '
+          'over the last 10 ms' % (ux[0], ux[1], vy[0], vy[1]))
+    # just under the threshold, 15 kg/m, it runs away slowly (x1.06 a window): the slow watch
+    # (x1.05 and more in 24 windows in a row, a steady growth) stops it at 0.27 s, before the
+    # flume's own collapse at 0.30 s (dt below dt_min), which was all that stopped it before
+    rc, log, out = coupled(a, 'slowly', 'coupling.added_mass=[15.0, 1000.0, 5.0]', *explicit)
+    check(rc == 1 and 'the coupling is unstable' in log and 'in 24 windows in a row' in log,
+          'with added mass [15, 1000, 5] the slow runaway is stopped by the watch (exit %d)' % rc)
+    with h5py.File(os.path.join(out, 'coupling.h5'), 'r') as f:
+        t_stop = f['/windows/time'][-1]
+    check(t_stop < 0.3, 'at t = %.4g s, before the flume would have failed (0.30 s)' % t_stop)
     m_a = 1.5 * (1.0855 * 1000 * 0.3 ** 2 - 50) / 2
     rc, log, out = coupled(a, 'held', 'coupling.added_mass=[%.4g, 1000.0, 5.0]' % m_a, *explicit)
     check(rc == 0, 'with added mass [%.3g, 1000, 5] the explicit run goes to 0.5 s (exit %d)' % (m_a, rc))
