@@ -17,6 +17,10 @@ void declare_coupling_keys(Schema& s) {
           "Added-mass stabilisation of the explicit schemes: the DEM moves the caisson with this much extra inertia "
           "(x, y, rotation; per dem.thickness) and the matching force from the lagged acceleration. Stable when above "
           "(m_a,true - m) / 2 per direction; 0: none.");
+  s.reals("coupling.one_way_added_mass", std::vector<double>{0, 0, 0}, "kg, kg, kg m^2", Range::non_negative(),
+          "one-way: the water's added mass the DEM's caisson carries as inertia alone (x, y, rotation; per "
+          "dem.thickness). The still flume's pressures hold no added mass and no radiation damping; with this the "
+          "one-way caisson gets the first and not the second, which splits what two-way coupling changes. 0: none.");
   s.real("coupling.tolerance", 1e-3, "-", Range::open(0.0, 1.0),
          "implicit: a window is accepted when its residual, the DEM's caisson velocity at the window's end minus the "
          "pass's guess (|du, dv, L domega|, L the panels' half-diagonal; m/s), is below this fraction of |g| x the "

@@ -437,9 +437,25 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
     if (am.size() != 3) c.fail("coupling.added_mass", "three values: x, y (kg), rotation (kg m^2)");
     Bodies& bw = sim.scene().bodies;
     if (settings.mode == 0) {  // two-way only: in one-way the flume's caisson stands still (no added mass)
+      if (const auto& ow = c.reals("coupling.one_way_added_mass");
+          ow.size() != 3 || ow[0] > 0 || ow[1] > 0 || ow[2] > 0)
+        c.fail("coupling.one_way_added_mass",
+               "is for coupling.mode = \"one-way\" (two-way: the flume's pressures carry the added mass; "
+               "coupling.added_mass is the explicit schemes' stabilisation)");
       bw.added_mx.assign(bw.size(), 0.0), bw.added_my.assign(bw.size(), 0.0), bw.added_inertia.assign(bw.size(), 0.0);
       bw.added_mx[k] = am[0], bw.added_my[k] = am[1], bw.added_inertia[k] = am[2];
       load.added = {am[0], am[1], am[2]};
+    } else if (const std::vector<double>& ow = c.reals("coupling.one_way_added_mass");
+               ow.size() == 3 && (ow[0] > 0 || ow[1] > 0 || ow[2] > 0)) {
+      // one-way: the water's added mass as inertia alone (load.added stays 0: no lagged force)
+      bw.added_mx.assign(bw.size(), 0.0), bw.added_my.assign(bw.size(), 0.0), bw.added_inertia.assign(bw.size(), 0.0);
+      bw.added_mx[k] = ow[0], bw.added_my[k] = ow[1], bw.added_inertia[k] = ow[2];
+      cosim::log_line(kProgram, quiet,
+                      fmt::format("one-way: the caisson carries the water's added mass [{:g}, {:g}, {:g}] (kg, kg, kg "
+                                  "m^2; coupling.one_way_added_mass) as inertia alone",
+                                  ow[0], ow[1], ow[2]));
+    } else if (ow.size() != 3) {
+      c.fail("coupling.one_way_added_mass", "three values: x, y (kg), rotation (kg m^2)");
     }
     const bool implicit = settings.scheme == 2;
     long saved_step = 0;

@@ -173,6 +173,37 @@ TEST(Serial, RunsAndRecordsEveryWindow) {
   EXPECT_NEAR(t.back(), 0.3, 1e-12);
 }
 
+// coupling.one_way_added_mass: in one-way the caisson carries the water's added mass as inertia
+// alone. The still flume's pressures are the same with and without it (the flume does not see the
+// DEM in one-way), so the caisson's vertical ringing on its contact springs after release has the
+// period 2 pi sqrt((m + m_a) / k): with m_a = 3 m = 840 kg/m twice the period without (measured:
+// half-periods 0.0346 and 0.0680 s, ratio 1.965; bound 2 +- 3 %). In two-way the key is refused.
+TEST(OneWay, AddedMassSlowsTheCaissonsRingingBySqrtOfTheMassRatio) {
+  std::vector<double> half;
+  for (const char* m : {"0", "840"}) {
+    const std::string name = std::string("one-way-added-") + m;
+    const Result r =
+        sh(coupler_run(name, std::string("--set coupling.mode=one-way --set run.end_time=0.3 --set "
+                                         "dem.output.series_interval=0 --set coupling.one_way_added_mass=[0,") +
+                                 m + ",0]"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto t = rows(name + "/dem.h5", "/caisson/time"), v = rows(name + "/dem.h5", "/caisson/velocity");
+    std::vector<double> turns;  // where the vertical velocity changes sign, after the first row
+    for (std::size_t k = 2; k < t.size(); ++k)
+      if ((v[3 * k + 1] > 0) != (v[3 * (k - 1) + 1] > 0)) turns.push_back(t[k]);
+    ASSERT_GE(turns.size(), 4u) << "no ringing to measure";
+    half.push_back((turns[3] - turns[0]) / 3);
+  }
+  std::printf("half-periods of the vertical ringing: %.4g s without, %.4g s with 3 m of added mass: ratio %.4g\n",
+              half[0], half[1], half[1] / half[0]);
+  EXPECT_NEAR(half[1] / half[0], 2.0, 0.06);
+  const Result r =
+      sh(coupler_run("two-way-added", "--set run.end_time=0.01 --set coupling.one_way_added_mass=[0,840,0]"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("coupling.one_way_added_mass"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is for coupling.mode = \"one-way\""), std::string::npos) << r.output;
+}
+
 // The implicit scheme (DESIGN.md section 2): with no added mass, which makes the explicit
 // exchange run away (below), the passes over each window converge and the caisson settles to the
 // still-water buoyancy rho g B d = 1177.2 N/m (Archimedes, as above; bound 10 % as for the
