@@ -110,7 +110,10 @@ struct PoissonSolver::Multigrid {
     double active = 0;  // active cells, for the mean of a singular coarsest level
   };
   std::vector<Level> levels;  // levels[0].A is a copy of the fine operator's shape only
-  static constexpr int kPre = 2, kCoarseSweeps = 10;
+  // Red-black sweeps before and after the coarse correction on each level. Measured on the
+  // paper's case alone to 17.5 s (1,981 steps, tolerance 1e-8): 1 sweep 35.8 iterations a step,
+  // the pressure solve 49.5 s; 2 sweeps 14.5, 31.1 s; 3 sweeps 9.9, 25.2 s; 4 sweeps 8.1, 25.5 s.
+  static constexpr int kPre = 3, kCoarseSweeps = 10;
 
   // Coarse operators from the fine one: 2x2 aggregates, half the Galerkin product (piecewise-
   // constant prolongation overestimates the coarse operator by a factor of two in 2-D).

@@ -2,7 +2,7 @@
 // under air), closed (singular) and with a fixed-pressure side; the three solvers agree and the
 // multigrid preconditioner keeps CG at a few iterations. Measured (96 x 48): relative residuals
 // 3e-11 .. 9.4e-11 for the requested 1e-10, bound 2e-10 (each solver stops on its own estimate);
-// MG-CG 8 iterations (Jacobi-CG ~390, IC-CG ~180), bound 12; the solutions agree to 8e-12 of the
+// MG-CG 7 iterations (Jacobi-CG ~390, IC-CG ~180), bound 12; the solutions agree to 8e-12 of the
 // largest |p|, bound 5e-11.
 #include <gtest/gtest.h>
 
@@ -80,11 +80,10 @@ TEST(Poisson, UnknownSolverIsRefused) { EXPECT_THROW(PoissonSolver("sor"), std::
 TEST(Poisson, AirPocketsUnderWaterSlowTheSolveButDoNotStopIt) {
   // Twenty air pockets in the water of a 128 x 96 tank (test::bubbly_water): each is a block of
   // cells coupled a thousand times more strongly to each other than to the water around it, a
-  // mode that no smoother or geometric aggregate reaches. MG-CG needs 8 iterations for 1e-8
-  // without the pockets and 26 to 32 with them (measured, seeds 1..4), with the residual
-  // standing still for 10 and more iterations on the way: that must not be taken for a stall (it
-  // stopped the paper's one-way run at 30.36 s). Checked: b - A p against the tolerance (2x: the
-  // solve stops on CG's own estimate).
+  // mode that no smoother or geometric aggregate reaches. MG-CG needs 7 iterations for 1e-8
+  // without the pockets and 23 to 28 with them (measured, seeds 1..4; 8 and 26-32 with 2 smoothing sweeps), with the
+  // residual standing still for 10 and more iterations on the way: that must not be taken for a stall (it stopped the
+  // paper's one-way run at 30.36 s). Checked: b - A p against the tolerance (2x: the solve stops on CG's own estimate).
   const int nx = 128, ny = 96;
   int most = 0;
   for (unsigned seed : {1u, 2u, 3u, 4u}) {
