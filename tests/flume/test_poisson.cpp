@@ -98,6 +98,19 @@ TEST(Poisson, AirPocketsUnderWaterSlowTheSolveButDoNotStopIt) {
                 residual(A, b, p));
     most = std::max(most, st.iterations);
     EXPECT_LE(residual(A, b, p), 2e-8);
+    // Jacobi-CG on the same tank: its residual stands still for hundreds of iterations (the
+    // stall check looks after 200 without a halving). The rule before (restart, fail unless the
+    // restart halved the residual) stopped every seed at 456-755 iterations, at 0.03-0.22;
+    // going on, it converges in 1,536-1,681 (measured).
+    std::vector<double> bj(nx * ny), pj(nx * ny, 0.0);
+    std::mt19937 rj(seed);
+    for (auto& x : bj) x = U(rj);
+    PoissonSolver jacobi("jacobi-cg");
+    const SolveStats sj = jacobi.solve(A, bj, pj, 1e-8, 5000);
+    std::printf("        jacobi-cg: %d iterations, %d restarts, residual %.2e\n", sj.iterations, sj.restarts,
+                residual(A, bj, pj));
+    EXPECT_LE(residual(A, bj, pj), 2e-8);
+    EXPECT_GT(sj.iterations, 1000);  // slow enough to have passed the stall check
   }
   EXPECT_GT(most, 20);  // the pockets do slow it: the scene tests what it says
   // the same tank without pockets
