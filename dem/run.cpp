@@ -434,28 +434,29 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
                                 segment, cs.panels.size(), dem_dt));
     PanelLoad& load = sim.panel_load();
     const std::vector<double>& am = c.reals("coupling.added_mass");
+    const std::vector<double>& ow = c.reals("coupling.one_way_added_mass");
     if (am.size() != 3) c.fail("coupling.added_mass", "three values: x, y (kg), rotation (kg m^2)");
+    if (ow.size() != 3) c.fail("coupling.one_way_added_mass", "three values: x, y (kg), rotation (kg m^2)");
+    const bool two_way = settings.mode == 0, one_way_added = ow[0] > 0 || ow[1] > 0 || ow[2] > 0;
+    if (two_way && one_way_added)
+      c.fail("coupling.one_way_added_mass",
+             "is for coupling.mode = \"one-way\" (two-way: the flume's pressures carry the added mass; "
+             "coupling.added_mass is the explicit schemes' stabilisation)");
     Bodies& bw = sim.scene().bodies;
-    if (settings.mode == 0) {  // two-way only: in one-way the flume's caisson stands still (no added mass)
-      if (const auto& ow = c.reals("coupling.one_way_added_mass");
-          ow.size() != 3 || ow[0] > 0 || ow[1] > 0 || ow[2] > 0)
-        c.fail("coupling.one_way_added_mass",
-               "is for coupling.mode = \"one-way\" (two-way: the flume's pressures carry the added mass; "
-               "coupling.added_mass is the explicit schemes' stabilisation)");
+    if (two_way || one_way_added) {
+      // two-way: the explicit schemes' added mass, with its lagged force (load.added); one-way: the
+      // water's added mass as inertia alone (load.added stays 0: no lagged force). Without either
+      // the flume's caisson stands still in one-way and the DEM's carries no added mass.
+      const std::vector<double>& m = two_way ? am : ow;
       bw.added_mx.assign(bw.size(), 0.0), bw.added_my.assign(bw.size(), 0.0), bw.added_inertia.assign(bw.size(), 0.0);
-      bw.added_mx[k] = am[0], bw.added_my[k] = am[1], bw.added_inertia[k] = am[2];
-      load.added = {am[0], am[1], am[2]};
-    } else if (const std::vector<double>& ow = c.reals("coupling.one_way_added_mass");
-               ow.size() == 3 && (ow[0] > 0 || ow[1] > 0 || ow[2] > 0)) {
-      // one-way: the water's added mass as inertia alone (load.added stays 0: no lagged force)
-      bw.added_mx.assign(bw.size(), 0.0), bw.added_my.assign(bw.size(), 0.0), bw.added_inertia.assign(bw.size(), 0.0);
-      bw.added_mx[k] = ow[0], bw.added_my[k] = ow[1], bw.added_inertia[k] = ow[2];
-      cosim::log_line(kProgram, quiet,
-                      fmt::format("one-way: the caisson carries the water's added mass [{:g}, {:g}, {:g}] (kg, kg, kg "
-                                  "m^2; coupling.one_way_added_mass) as inertia alone",
-                                  ow[0], ow[1], ow[2]));
-    } else if (ow.size() != 3) {
-      c.fail("coupling.one_way_added_mass", "three values: x, y (kg), rotation (kg m^2)");
+      bw.added_mx[k] = m[0], bw.added_my[k] = m[1], bw.added_inertia[k] = m[2];
+      if (two_way)
+        load.added = {am[0], am[1], am[2]};
+      else
+        cosim::log_line(kProgram, quiet,
+                        fmt::format("one-way: the caisson carries the water's added mass [{:g}, {:g}, {:g}] (kg, kg, "
+                                    "kg m^2; coupling.one_way_added_mass) as inertia alone",
+                                    ow[0], ow[1], ow[2]));
     }
     const bool implicit = settings.scheme == 2;
     long saved_step = 0;

@@ -983,7 +983,8 @@ double Flume::water_volume() const {
 double Flume::courant(double dt, double air_weight) const {
   const Grid& g = grid_;
   const auto& F = f_.F;
-  auto air = [&](int c) { return F[c] < kAirF; };
+  const bool weigh = air_weight != 1.0;  // else the faces' phase is not looked up
+  auto air = [&](int c) { return weigh && F[c] < kAirF; };
   // The open fraction of a tiny cut cell is floored so that it does not stop the run (clipping,
   // which is logged, catches what it lets through).
   auto vol = [&](int i, int j, double h) { return std::max(ap_.Vc[g.c(i, j)], 0.2) * h; };
