@@ -331,11 +331,18 @@ int run_case(const cosim::RunOptions& o) {
   std::optional<PartnerFailed> failure;
   int signal = 0;
   const auto wall0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  double wall_before = 0;  // a continued run: the run's wall seconds up to its checkpoint
   cosim::Progress progress("coupler", t_end, o.quiet);
   // What a checkpoint holds beside the coordinator's state: the run's counts and coupling.h5's rows.
   auto run_state = [&](cosim::Archive& a) {
     coord.checkpoint(a);
     a.io("run/passes", passes), a.io("run/most_passes", most_passes), a.io("run/unconverged", unconverged);
+    if (a.writing() || a.has("run/wall_seconds")) {  // not in checkpoints written before
+      double wall = wall_before + elapsed();
+      a.io("run/wall_seconds", wall);
+      if (!a.writing()) wall_before = wall;
+    }
     windows.checkpoint(a);
   };
   // A checkpoint of window N is committed once window N + 1 is done: by then both sides have
@@ -410,7 +417,7 @@ int run_case(const cosim::RunOptions& o) {
     supervise(children);
     throw;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall = wall_before + elapsed();
   windows.summary("wall_seconds", wall);
   windows.summary("passes", double(passes));
   windows.summary("unconverged_windows", double(unconverged));

@@ -109,6 +109,9 @@ void Simulation::checkpoint(cosim::Archive& a) {
     a.io("added", panels_.added), a.io("lagged_accel", panels_.lagged_accel);
   }
   a.io("t", t_), a.io("steps", steps_);
+  // the phases' seconds so far, so that a continued run's summary (seconds per closed contact) is of
+  // the whole run, as its counts are (not in checkpoints written before)
+  if (a.writing() || a.has("phase_seconds")) a.io("phase_seconds", times_.seconds);
 }
 
 }  // namespace dem

@@ -30,10 +30,10 @@ void rectangle_outline(double x0, double y0, double B, double H, std::vector<dou
 }
 
 std::string panel_mismatch(const std::vector<Panel>& ours, const std::vector<Panel>& theirs, double cell,
-                           std::size_t max_lines) {
+                           std::size_t max_lines, const char* where) {
   char line[256];
   if (ours.size() != theirs.size()) {
-    std::snprintf(line, sizeof line, "the file has %zu panels, the case's caisson %zu", theirs.size(), ours.size());
+    std::snprintf(line, sizeof line, "%s has %zu panels, the case's caisson %zu", where, theirs.size(), ours.size());
     return line;
   }
   std::string out;
@@ -44,18 +44,18 @@ std::string panel_mismatch(const std::vector<Panel>& ours, const std::vector<Pan
   for (std::size_t i = 0; i < ours.size(); ++i) {
     const Panel &a = ours[i], &b = theirs[i];
     if (a.nx * b.nx + a.ny * b.ny < 1.0 - 1e-9) {
-      std::snprintf(line, sizeof line, "panel %zu: normal (%.6g, %.6g) in the file, (%.6g, %.6g) from the case", i,
-                    b.nx, b.ny, a.nx, a.ny);
+      std::snprintf(line, sizeof line, "panel %zu: normal (%.6g, %.6g) in %s, (%.6g, %.6g) from the case", i, b.nx,
+                    b.ny, where, a.nx, a.ny);
       add(line);
     } else if (std::abs(a.length - b.length) > 1e-6 * cell) {
-      std::snprintf(line, sizeof line, "panel %zu: length %.9g m in the file, %.9g m from the case", i, b.length,
+      std::snprintf(line, sizeof line, "panel %zu: length %.9g m in %s, %.9g m from the case", i, b.length, where,
                     a.length);
       add(line);
     } else if (const double d = std::hypot(a.x - b.x, a.y - b.y); d > cell) {
       std::snprintf(line, sizeof line,
-                    "panel %zu: at (%.6g, %.6g) in the file, (%.6g, %.6g) from the case: %.3g m apart, more than a "
+                    "panel %zu: at (%.6g, %.6g) in %s, (%.6g, %.6g) from the case: %.3g m apart, more than a "
                     "cell (%.3g m)",
-                    i, b.x, b.y, a.x, a.y, d, cell);
+                    i, b.x, b.y, where, a.x, a.y, d, cell);
       add(line);
     }
   }

@@ -34,9 +34,10 @@ void rectangle_outline(double x0, double y0, double B, double H, std::vector<dou
 
 /// What differs between the case's panels and a file's (count, order of normals, lengths, and
 /// positions farther apart than `cell`), as lines "panel 3: ..."; empty when they match.
-/// At most `max_lines` differences are listed, then how many more.
+/// At most `max_lines` differences are listed, then how many more; `where` names the other side
+/// ("the file", "the flume").
 std::string panel_mismatch(const std::vector<Panel>& ours, const std::vector<Panel>& theirs, double cell,
-                           std::size_t max_lines = 5);
+                           std::size_t max_lines = 5, const char* where = "the file");
 
 /// Panels attached to a body: offsets from its centre of gravity and normals, in the body frame.
 struct PanelLoad {

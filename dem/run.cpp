@@ -424,7 +424,7 @@ void run_windows(const std::string& segment, const cosim::Case& c, const CaseSce
       std::vector<Panel> flume;
       for (std::size_t i = 0; i + 4 < theirs.size(); i += 5)
         flume.push_back({theirs[i], theirs[i + 1], theirs[i + 2], theirs[i + 3], theirs[i + 4]});
-      const std::string diff = panel_mismatch(cs.panels, flume, cs.panel_cell);
+      const std::string diff = panel_mismatch(cs.panels, flume, cs.panel_cell, 5, "the flume");
       throw cosim::RunError("coupling handshake: " + m + (diff.empty() ? "" : " (" + diff + ")") +
                             "; the DEM's panels come from " + cs.panels_from);
     }

@@ -131,6 +131,12 @@ void Flume::cut_at(std::array<int, 2> shift) {
   if (shift != shift_) install_geometry(cut_geometry(shift), shift);
 }
 
+std::vector<Panel> Flume::drawn_panels() const {
+  if (!caisson_) return {};
+  if (shift_ == std::array<int, 2>{0, 0}) return caisson_->panels();
+  return cut_geometry({0, 0}).caisson->panels();
+}
+
 void Flume::mark_plain_cells() {
   if (!cfg_.numerics.density_filter) return;  // its fast path only; no filter, no map
   const int nx = grid_.nx, ny = grid_.ny;

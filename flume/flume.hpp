@@ -137,6 +137,8 @@ class Flume {
   void recut(int di, int dj);
   /// Where the caisson's cells are, in cells from the drawn outline, and in m (di dx, dj dy).
   std::array<int, 2> caisson_shift() const { return shift_; }
+  /// The caisson's panels as drawn (no re-cut): those of caisson() when its cells have not moved.
+  std::vector<Panel> drawn_panels() const;
   std::array<double, 2> caisson_offset() const {
     return {shift_[0] ? shift_[0] * cell_h_[0] : 0.0, shift_[1] ? shift_[1] * cell_h_[1] : 0.0};
   }

@@ -315,8 +315,10 @@ void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Ou
     double dt = std::min(*std::min_element(lim.begin(), lim.end()), n.dt_max);
     return std::min(dt, last_window > 0 ? n.dt_growth * last_window : n.dt_initial);
   };
+  // The handshake compares the panels as drawn (both sides compute them from the case): a restart
+  // after a re-cut has its cells whole cells away, and the DEM its caisson as the case draws it.
   std::vector<double> rows, p_now, p_got;
-  for (const Panel& q : fl.caisson()->panels()) rows.insert(rows.end(), {q.x, q.y, q.nx, q.ny, q.length});
+  for (const Panel& q : fl.drawn_panels()) rows.insert(rows.end(), {q.x, q.y, q.nx, q.ny, q.length});
   fl.panel_pressures(p_now);
   p_got = p_now;
   bool warned = false;
@@ -578,6 +580,9 @@ int run_case(const cosim::RunOptions& o) {
   const double cpu0 = cpu_seconds();
   cosim::Progress progress(kProgram, t_end, o.quiet);
   double poisson_s = 0, check_seconds = 0;
+  // a continued run: the wall and CPU seconds of the run up to its checkpoint (the summary is of the
+  // whole run, as its step counts are)
+  double wall_before = 0, cpu_before = 0;
   long checks = 0;
   // What the loop counts per step: a repeated coupling window restores it with the flume.
   struct Tally {
@@ -606,6 +611,11 @@ int run_case(const cosim::RunOptions& o) {
     a.io("clipped", clipped), a.io("next_fields", next_fields), a.io("next_probes", next_probes);
     a.io("next_interface", next_iface), a.io("limit_count", limit_count), a.io("initial_volume", V0);
     a.io("poisson_seconds", poisson_s), a.io("check_seconds", check_seconds), a.io("checks", checks);
+    if (a.writing() || a.has("wall_seconds")) {  // not in checkpoints written before
+      double wall = wall_before + progress.wall_seconds(), cpu = cpu_before + cpu_seconds() - cpu0;
+      a.io("wall_seconds", wall), a.io("cpu_seconds", cpu);
+      if (!a.writing()) wall_before = wall, cpu_before = cpu;
+    }
   };
   // ---- the time loop: step (limit dt, advect VOF, update properties, predict, project, correct), output
   if (resume) {
@@ -689,7 +699,7 @@ int run_case(const cosim::RunOptions& o) {
   else
     while (fl.time() < t_end - eps) one_step(t_end);
   // ----
-  const double wall = progress.wall_seconds(), cpu = cpu_seconds() - cpu0;
+  const double wall = wall_before + progress.wall_seconds(), cpu = cpu_before + cpu_seconds() - cpu0;
   progress.finish(fl.time());
   const double updates = double(steps) * g.cells();
   output.summary("steps", double(steps));

@@ -176,6 +176,28 @@ TEST_F(Restart, ExtendedPaperCaseContinuesToTheSameCaissonMotion) {
   expect_same_run("paper_ref", "paper_extended");
 }
 
+// A caisson that has slid by whole cells before the checkpoint: pushed shoreward (1.5 kN/m for
+// 0.15 s, more than the friction 0.5 x its 1.6 kN/m submerged weight), it is re-cut by one cell at
+// 0.095 s and another at 0.205 s; the checkpoint after window 300 (about 0.29 s) has the flume's
+// cells two cells from the drawn outline. The handshake compares the panels as drawn, so the
+// restart couples again (it once failed there: the flume handed over its re-cut panels, 0.04 m
+// from the DEM's drawn caisson) and continues to the same bits.
+TEST_F(Restart, RunContinuesAcrossReCutsToTheSameCaissonMotion) {
+  const std::string sets =
+      "--set flume.caisson.recut=true --set 'dem.body[0].force_history=[[0,1500,0,0],[0.15,1500,0,0],[0.151,0,0,0]]'";
+  Result r = sh(run_cmd("recut_ref", sets));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto offset = read("recut_ref/flume.h5", "/interface/offset");
+  ASSERT_GE(offset.size(), 2u);
+  EXPECT_NEAR(offset[offset.size() - 2], 0.04, 1e-9) << "the push no longer re-cuts the caisson twice";
+  std::filesystem::remove_all(kOut + "/recut");
+  r = sh(run_cmd("recut", sets + " --set run.end_time=0.35"));  // the rows past window 300 are dropped
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = sh(restart_cmd("recut", sets));
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_run("recut_ref", "recut");
+}
+
 // A branch (`--restart RUN/ --out NEW/`) with other coupling numerics: RUN/ is copied and left as
 // it was, NEW/ has RUN's rows to the checkpoint bit for bit and then its own windows (0.5 ms instead
 // of 1 ms). The settling caisson at 0.5 s moves by less than 1 % of its settlement between the two
