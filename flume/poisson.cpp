@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace flume {
 
@@ -19,20 +20,22 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
-void Stencil::resize(int nx_, int ny_) {
+template <class T>
+void BasicStencil<T>::resize(int nx_, int ny_) {
   nx = nx_;
   ny = ny_;
-  d.assign(std::size_t(nx) * ny, 0.0);
-  e.assign(std::size_t(nx) * ny, 0.0);
-  n.assign(std::size_t(nx) * ny, 0.0);
+  d.assign(std::size_t(nx) * ny, T(0));
+  e.assign(std::size_t(nx) * ny, T(0));
+  n.assign(std::size_t(nx) * ny, T(0));
 }
 
-void Stencil::apply(const double* x, double* y) const {
+template <class T>
+void BasicStencil<T>::apply(const T* x, T* y) const {
   for_rows(ny, long(nx) * ny, [&](int j) {
     const int row = j * nx;
     auto at = [&](int i) {
       const int c = row + i;
-      double s = d[c] * x[c];
+      T s = d[c] * x[c];
       if (i + 1 < nx) s -= e[c] * x[c + 1];
       if (i > 0) s -= e[c - 1] * x[c - 1];
       if (j + 1 < ny) s -= n[c] * x[c + nx];
@@ -45,17 +48,20 @@ void Stencil::apply(const double* x, double* y) const {
     }
     at(0);
     // interior: all four neighbours exist, no branches (vectorises)
-    const double* dd = d.data() + row;
-    const double* ee = e.data() + row;
-    const double* en = n.data() + row;
-    const double* es = n.data() + row - nx;
-    const double* xc = x + row;
-    double* yc = y + row;
+    const T* dd = d.data() + row;
+    const T* ee = e.data() + row;
+    const T* en = n.data() + row;
+    const T* es = n.data() + row - nx;
+    const T* xc = x + row;
+    T* yc = y + row;
     for (int i = 1; i < nx - 1; ++i)
       yc[i] = dd[i] * xc[i] - ee[i] * xc[i + 1] - ee[i - 1] * xc[i - 1] - en[i] * xc[i + nx] - es[i] * xc[i - nx];
     at(nx - 1);
   });
 }
+
+template struct BasicStencil<double>;
+template struct BasicStencil<float>;
 
 namespace {
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
@@ -80,7 +86,8 @@ double count_active(const Stencil& A) {
 }
 
 // Mean over the `active` cells; subtracted where the operator is singular.
-void remove_mean(const Stencil& A, double* x, double active) {
+template <class T>
+void remove_mean(const BasicStencil<T>& A, T* x, double active) {
   // inactive entries are 0 on entry (b and r are zeroed there, the preconditioners leave them 0)
   const int nx = A.nx, ny = A.ny;
   const long N = long(nx) * ny;
@@ -93,38 +100,68 @@ void remove_mean(const Stencil& A, double* x, double active) {
                                }) /
                       active;
   for_rows(ny, N, [&](int j) {
-    for (int c = j * nx, c1 = c + nx; c < c1; ++c) x[c] = A.d[c] > 0 ? x[c] - mean : 0.0;
+    for (int c = j * nx, c1 = c + nx; c < c1; ++c) x[c] = A.d[c] > 0 ? T(x[c] - mean) : T(0);
   });
 }
 
-void fill_rows(double* x, int nx, int ny, double value) {
+template <class T>
+void fill_rows(T* x, int nx, int ny, T value) {
   for_rows(ny, long(nx) * ny, [&](int j) { std::fill(x + long(j) * nx, x + long(j + 1) * nx, value); });
 }
 
 }  // namespace
 
-struct PoissonSolver::Multigrid {
+struct MultigridPreconditioner {
+  virtual ~MultigridPreconditioner() = default;
+  /// The coarse operators of `fine` (each solve: the coefficients follow the density).
+  virtual void build(const Stencil& fine) = 0;
+  /// z = one V-cycle applied to r.
+  virtual void apply(const Stencil& fine, const double* r, double* z) = 0;
+};
+
+namespace {
+
+// The V-cycle with its arithmetic in T. In single precision (T = float) the smoothing and the
+// coarse corrections read and write half the bytes: a red-black sweep over the paper's grid size
+// (953 x 60) takes 0.91 ns a cell against 1.79 in double (tests/flume/bench_poisson.cpp, one
+// thread, the release build), the solve to 1e-8 31 % less time at the same iterations or two more. CG stays in double: its residual, search directions,
+// step lengths and the tolerance are as before; the preconditioner only has to approximate the
+// inverse, and a float one differs from the double one by rounding (~1e-7 relative), far inside
+// what CG tolerates (README, the pressure solve: iterations and time, single against double).
+// The coarse operators are built in double either way and rounded once.
+template <class T>
+struct VCycle final : MultigridPreconditioner {
+  static constexpr bool kSingle = !std::is_same_v<T, double>;
   struct Level {
-    Stencil A;  // unused on level 0 (the fine operator is passed in)
-    std::vector<double> r, z, res, inv;
+    Stencil A;           // built in double; level 0: a copy of the fine operator's shape only
+    BasicStencil<T> At;  // single precision: A rounded (level 0: the fine operator); double: unused
+    std::vector<T> r, z, res, inv;
     double active = 0;  // active cells, for the mean of a singular coarsest level
   };
-  std::vector<Level> levels;  // levels[0].A is a copy of the fine operator's shape only
+  std::vector<Level> levels;
   // Red-black sweeps before and after the coarse correction on each level. Measured on the
-  // paper's case alone to 17.5 s (1,981 steps, tolerance 1e-8): 1 sweep 35.8 iterations a step,
-  // the pressure solve 49.5 s; 2 sweeps 14.5, 31.1 s; 3 sweeps 9.9, 25.2 s; 4 sweeps 8.1, 25.5 s.
+  // paper's case alone to 17.5 s (1,981 steps, tolerance 1e-8, double): 1 sweep 35.8 iterations a
+  // step, the pressure solve 49.5 s; 2 sweeps 14.5, 31.1 s; 3 sweeps 9.9, 25.2 s; 4 sweeps 8.1, 25.5 s.
   static constexpr int kPre = 3, kCoarseSweeps = 10;
+
+  const BasicStencil<T>& op(const Stencil& fine, std::size_t l) const {
+    if constexpr (kSingle)
+      return levels[l].At;
+    else
+      return l == 0 ? fine : levels[l].A;
+  }
 
   // Coarse operators from the fine one: 2x2 aggregates, half the Galerkin product (piecewise-
   // constant prolongation overestimates the coarse operator by a factor of two in 2-D).
-  void build(const Stencil& fine) {
+  void build(const Stencil& fine) override {
     if (levels.empty() || levels[0].A.nx != fine.nx || levels[0].A.ny != fine.ny) {
       levels.clear();
       int nx = fine.nx, ny = fine.ny;
       for (;;) {
         Level L;
         L.A.resize(nx, ny);
-        L.r.assign(std::size_t(nx) * ny, 0.0);
+        if constexpr (kSingle) L.At.resize(nx, ny);
+        L.r.assign(std::size_t(nx) * ny, T(0));
         L.z = L.r;
         L.res = L.r;
         L.inv = L.r;
@@ -135,16 +172,16 @@ struct PoissonSolver::Multigrid {
       }
     }
     {
-      double* inv = levels[0].inv.data();
+      T* inv = levels[0].inv.data();
       for_rows(fine.ny, long(fine.nx) * fine.ny, [&](int j) {
-        for (int c = j * fine.nx, c1 = c + fine.nx; c < c1; ++c) inv[c] = fine.d[c] > 0 ? 1.0 / fine.d[c] : 0.0;
+        for (int c = j * fine.nx, c1 = c + fine.nx; c < c1; ++c) inv[c] = fine.d[c] > 0 ? T(1.0 / fine.d[c]) : T(0);
       });
     }
     for (std::size_t l = 1; l < levels.size(); ++l) {
       const Stencil& f = l == 1 ? fine : levels[l - 1].A;
       Stencil& c = levels[l].A;
       c.singular = fine.singular;
-      double* inv = levels[l].inv.data();
+      T* inv = levels[l].inv.data();
       // one coarse row J gathers fine rows 2J and 2J+1: rows are independent
       for_rows(c.ny, long(f.nx) * f.ny, [&](int J) {
         for (int cc = J * c.nx, c1 = cc + c.nx; cc < c1; ++cc) c.d[cc] = c.e[cc] = c.n[cc] = 0.0;
@@ -170,17 +207,45 @@ struct PoissonSolver::Multigrid {
           c.d[k] = c.d[k] > 1e-300 ? 0.5 * c.d[k] : 0.0;
           c.e[k] *= 0.5;
           c.n[k] *= 0.5;
-          inv[k] = c.d[k] > 0 ? 1.0 / c.d[k] : 0.0;
+          inv[k] = c.d[k] > 0 ? T(1.0 / c.d[k]) : T(0);
         }
       });
     }
+    if constexpr (kSingle)
+      for (std::size_t l = 0; l < levels.size(); ++l) {
+        const Stencil& from = l == 0 ? fine : levels[l].A;
+        BasicStencil<T>& to = levels[l].At;
+        to.singular = fine.singular;
+        for_rows(from.ny, long(from.nx) * from.ny, [&](int j) {
+          for (int c = j * from.nx, c1 = c + from.nx; c < c1; ++c)
+            to.d[c] = T(from.d[c]), to.e[c] = T(from.e[c]), to.n[c] = T(from.n[c]);
+        });
+      }
     levels.back().active = count_active(levels.size() == 1 ? fine : levels.back().A);
   }
 
-  void vcycle(const Stencil& fine, std::size_t l, const double* r, double* z) {
-    const Stencil& A = l == 0 ? fine : levels[l].A;
-    const double* inv = levels[l].inv.data();
-    fill_rows(z, A.nx, A.ny, 0.0);
+  void apply(const Stencil& fine, const double* r, double* z) override {
+    if constexpr (kSingle) {
+      Level& L = levels[0];
+      const long N = long(fine.nx) * fine.ny;
+      for_rows(fine.ny, N, [&](int j) {
+        for (int c = j * fine.nx, c1 = c + fine.nx; c < c1; ++c) L.r[c] = T(r[c]);
+      });
+      vcycle(fine, 0, L.r.data(), L.z.data());
+      for_rows(fine.ny, N, [&](int j) {
+        for (int c = j * fine.nx, c1 = c + fine.nx; c < c1; ++c) z[c] = double(L.z[c]);
+      });
+    } else {
+      vcycle(fine, 0, r, z);
+    }
+  }
+
+  // Level 0 in single precision: r and z are levels[0].r and .z, and level 0's residual goes to
+  // .res as on the coarse levels.
+  void vcycle(const Stencil& fine, std::size_t l, const T* r, T* z) {
+    const BasicStencil<T>& A = op(fine, l);
+    const T* inv = levels[l].inv.data();
+    fill_rows(z, A.nx, A.ny, T(0));
     if (l + 1 == levels.size()) {
       for (int s = 0; s < kCoarseSweeps; ++s) {
         gs_sweep(A, inv, r, z, 0);
@@ -198,8 +263,8 @@ struct PoissonSolver::Multigrid {
     const long N = long(A.nx) * A.ny;
     // restriction: coarse row J sums fine rows 2J, 2J+1
     for_rows(C.A.ny, N, [&](int J) {
-      double* cr = C.r.data() + long(J) * C.A.nx;
-      std::fill(cr, cr + C.A.nx, 0.0);
+      T* cr = C.r.data() + long(J) * C.A.nx;
+      std::fill(cr, cr + C.A.nx, T(0));
       for (int j = 2 * J; j < std::min(2 * J + 2, A.ny); ++j)
         for (int i = 0; i < A.nx; ++i) {
           const int c = i + A.nx * j;
@@ -208,7 +273,7 @@ struct PoissonSolver::Multigrid {
     });
     vcycle(fine, l + 1, C.r.data(), C.z.data());
     for_rows(A.ny, N, [&](int j) {
-      const double* cz = C.z.data() + long(j / 2) * C.A.nx;
+      const T* cz = C.z.data() + long(j / 2) * C.A.nx;
       for (int i = 0; i < A.nx; ++i) {
         const int c = i + A.nx * j;
         if (A.d[c] > 0) z[c] += cz[i / 2];
@@ -217,6 +282,8 @@ struct PoissonSolver::Multigrid {
     for (int s = 0; s < kPre; ++s) gs_sweep(A, inv, r, z, 1);
   }
 };
+
+}  // namespace
 
 double PoissonSolver::true_residual(const Stencil& A, const std::vector<double>& b, const std::vector<double>& p) {
   const long N = long(A.nx) * A.ny;
@@ -248,16 +315,17 @@ double PoissonSolver::round_off_floor(const Stencil& A, const std::vector<double
 }
 
 PoissonSolver::PoissonSolver(std::string kind) : kind_(std::move(kind)) {
-  if (kind_ != "mg-cg" && kind_ != "jacobi-cg" && kind_ != "eigen-ic-cg")
-    throw std::invalid_argument("unknown Poisson solver '" + kind_ + "' (mg-cg, jacobi-cg, eigen-ic-cg)");
-  if (kind_ == "mg-cg") mg_ = std::make_unique<Multigrid>();
+  if (kind_ != "mg-cg" && kind_ != "mg-cg-double" && kind_ != "jacobi-cg" && kind_ != "eigen-ic-cg")
+    throw std::invalid_argument("unknown Poisson solver '" + kind_ + "' (mg-cg, mg-cg-double, jacobi-cg, eigen-ic-cg)");
+  if (kind_ == "mg-cg") mg_ = std::make_unique<VCycle<float>>();
+  if (kind_ == "mg-cg-double") mg_ = std::make_unique<VCycle<double>>();
 }
 
 PoissonSolver::~PoissonSolver() = default;
 
 void PoissonSolver::precondition(const Stencil& A, const double* r, double* z) {
   if (mg_) {
-    mg_->vcycle(A, 0, r, z);
+    mg_->apply(A, r, z);
   } else {
     for_rows(A.ny, long(A.nx) * A.ny, [&](int j) {
       for (int c = j * A.nx, c1 = c + A.nx; c < c1; ++c) z[c] = A.d[c] > 0 ? r[c] / A.d[c] : 0.0;

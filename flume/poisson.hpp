@@ -21,16 +21,25 @@
 
 namespace flume {
 
-struct Stencil {
+template <class T>
+struct BasicStencil {
   int nx = 0, ny = 0;
-  std::vector<double> d;  // diagonal; 0 marks an inactive (solid) cell, left out of the system
-  std::vector<double> e;  // coupling of c and c+1   (0 on the last column)
-  std::vector<double> n;  // coupling of c and c+nx  (0 on the last row)
+  std::vector<T> d;       // diagonal; 0 marks an inactive (solid) cell, left out of the system
+  std::vector<T> e;       // coupling of c and c+1   (0 on the last column)
+  std::vector<T> n;       // coupling of c and c+nx  (0 on the last row)
   bool singular = false;  // no face to a fixed pressure: constants are in the null space
   void resize(int nx_, int ny_);
   /// y = A x
-  void apply(const double* x, double* y) const;
+  void apply(const T* x, T* y) const;
 };
+/// The operator the flume assembles and CG solves; the multigrid preconditioner may work on a
+/// single-precision copy (BasicStencil<float>).
+using Stencil = BasicStencil<double>;
+extern template struct BasicStencil<double>;
+extern template struct BasicStencil<float>;
+
+/// The multigrid V-cycle of "mg-cg" (poisson.cpp), in single or double precision.
+struct MultigridPreconditioner;
 
 struct SolveStats {
   int iterations = 0;
@@ -46,7 +55,8 @@ struct SolveStats {
 
 class PoissonSolver {
  public:
-  /// kind: "mg-cg" | "jacobi-cg" | "eigen-ic-cg"; throws std::invalid_argument for another.
+  /// kind: "mg-cg" (the V-cycle in single precision) | "mg-cg-double" (in double) | "jacobi-cg" |
+  /// "eigen-ic-cg"; throws std::invalid_argument for another.
   explicit PoissonSolver(std::string kind);
   ~PoissonSolver();
   /// Solve A p = b to ||r|| <= tol ||b||; p holds the initial guess. b is made consistent first
@@ -66,9 +76,8 @@ class PoissonSolver {
   const std::string& kind() const { return kind_; }
 
  private:
-  struct Multigrid;
   std::string kind_;
-  std::unique_ptr<Multigrid> mg_;
+  std::unique_ptr<MultigridPreconditioner> mg_;
   std::vector<double> r_, z_, q_, s_;
   double active_ = 0;  // active cells of the operator being solved (singular case)
   void precondition(const Stencil& A, const double* r, double* z);

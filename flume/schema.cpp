@@ -213,9 +213,9 @@ void declare_flume_keys(Schema& s) {
       .optional();
 
   s.section("flume.solver", "Pressure Poisson solve and VOF numerics.", false);
-  s.option("flume.solver.poisson", "mg-cg", {"mg-cg", "jacobi-cg", "eigen-ic-cg"},
-           "mg-cg: CG with a geometric multigrid V-cycle; jacobi-cg; eigen-ic-cg: Eigen's CG with incomplete "
-           "Cholesky (a reference, slower).");
+  s.option("flume.solver.poisson", "mg-cg", {"mg-cg", "mg-cg-double", "jacobi-cg", "eigen-ic-cg"},
+           "mg-cg: CG (double) with a geometric multigrid V-cycle in single precision; mg-cg-double: the same "
+           "V-cycle in double; jacobi-cg; eigen-ic-cg: Eigen's CG with incomplete Cholesky (a reference, slower).");
   s.real("flume.solver.tolerance", 1e-10, "-", Range::open(0.0, 1e-2),
          "Relative residual of the pressure solve; tight, or the water volume drifts.");
   s.integer("flume.solver.max_iterations", 500, "-", Range::closed(1, 100000), "Iterations before the run fails.");

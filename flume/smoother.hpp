@@ -1,6 +1,7 @@
 // The multigrid smoother: red-black Gauss-Seidel on the 5-point operator of poisson.hpp, the
 // two colours of a sweep fused into one pass over the rows (and row bands when threaded).
-// Units follow the operator: z and r as p and b.
+// Units follow the operator: z and r as p and b. In the precision of the operator (T: the
+// multigrid's single-precision copy, or double).
 #pragma once
 #include "parallel.hpp"
 #include "poisson.hpp"
@@ -9,12 +10,13 @@ namespace flume {
 
 // Red-black Gauss-Seidel on the cells of one colour ((i + j) % 2 == colour) of row j; inv is
 // 1/diagonal, 0 on inactive cells (which so stay 0).
-inline void gs_row(const Stencil& A, const double* inv, const double* r, double* z, int j, int colour) {
+template <class T>
+inline void gs_row(const BasicStencil<T>& A, const T* inv, const T* r, T* z, int j, int colour) {
   const int nx = A.nx, ny = A.ny;
   const int row = j * nx;
   auto at = [&](int i) {
     const int c = row + i;
-    double s = r[c];
+    T s = r[c];
     if (i + 1 < nx) s += A.e[c] * z[c + 1];
     if (i > 0) s += A.e[c - 1] * z[c - 1];
     if (j + 1 < ny) s += A.n[c] * z[c + nx];
@@ -27,12 +29,12 @@ inline void gs_row(const Stencil& A, const double* inv, const double* r, double*
     return;
   }
   if (i0 == 0) at(0);
-  const double* e = A.e.data() + row;
-  const double* nn = A.n.data() + row;
-  const double* ns = A.n.data() + row - nx;
-  const double* rr = r + row;
-  const double* iv = inv + row;
-  double* zz = z + row;
+  const T* e = A.e.data() + row;
+  const T* nn = A.n.data() + row;
+  const T* ns = A.n.data() + row - nx;
+  const T* rr = r + row;
+  const T* iv = inv + row;
+  T* zz = z + row;
   const int i_first = i0 == 0 ? 2 : 1;
   for (int i = i_first; i < nx - 1; i += 2)
     zz[i] = (rr[i] + e[i] * zz[i + 1] + e[i - 1] * zz[i - 1] + nn[i] * zz[i + nx] + ns[i] * zz[i - nx]) * iv[i];
@@ -45,7 +47,8 @@ inline void gs_row(const Stencil& A, const double* inv, const double* r, double*
 // second colour of rows j-1..j+1. The result is that of two half sweeps exactly, with each
 // array read once instead of twice. In row bands (one per thread) the second colour of a band's
 // edge rows needs the neighbour band's first colour: those rows wait for one barrier.
-inline void gs_sweep(const Stencil& A, const double* inv, const double* r, double* z, int first) {
+template <class T>
+inline void gs_sweep(const BasicStencil<T>& A, const T* inv, const T* r, T* z, int first) {
   const int ny = A.ny, second = 1 - first;
   auto band = [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j) {

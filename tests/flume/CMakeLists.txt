@@ -50,6 +50,12 @@ if(benchmark_FOUND)
   set_target_properties(bench_waves PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_test(NAME flume_bench_waves COMMAND bench_waves)
   set_tests_properties(flume_bench_waves PROPERTIES LABELS bench TIMEOUT 300)
+  add_executable(bench_poisson bench_poisson.cpp)
+  target_link_libraries(bench_poisson PRIVATE flume_core benchmark::benchmark cosim_flags)
+  target_include_directories(bench_poisson PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/flume)
+  set_target_properties(bench_poisson PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME flume_bench_poisson COMMAND bench_poisson)
+  set_tests_properties(flume_bench_poisson PROPERTIES LABELS bench TIMEOUT 300)
 endif()
 
 # Guards: the pressure solve at the round-off floor, non-finite states (core and executable).

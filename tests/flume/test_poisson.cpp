@@ -41,14 +41,14 @@ TEST_P(PoissonCase, SolversAgreeAndConverge) {
   std::vector<double> b0(nx * ny);
   for (auto& x : b0) x = U(rng);
   std::vector<std::vector<double>> sol;
-  for (const char* kind : {"mg-cg", "jacobi-cg", "eigen-ic-cg"}) {
+  for (const char* kind : {"mg-cg", "jacobi-cg", "eigen-ic-cg", "mg-cg-double"}) {
     PoissonSolver s(kind);
     std::vector<double> b = b0, p(nx * ny, 0.0);
     const SolveStats st = s.solve(A, b, p, 1e-10, 5000);
     std::printf("%s, %s: %d iterations, residual %.2e\n", open_top ? "open top" : "closed", kind, st.iterations,
                 residual(A, b, p));
     EXPECT_LE(residual(A, b, p), 2e-10) << kind;
-    if (std::string(kind) == "mg-cg") {
+    if (std::string(kind).rfind("mg-cg", 0) == 0) {
       EXPECT_LE(st.iterations, 12) << "multigrid-preconditioned CG";
     }
     if (A.singular) {  // compare up to the constant
@@ -60,20 +60,79 @@ TEST_P(PoissonCase, SolversAgreeAndConverge) {
   }
   double scale = 0;
   for (double x : sol[0]) scale = std::max(scale, std::abs(x));
-  double d1 = 0, d2 = 0;
+  double d1 = 0, d2 = 0, d3 = 0;
   for (std::size_t k = 0; k < sol[0].size(); ++k) {
     d1 = std::max(d1, std::abs(sol[1][k] - sol[0][k]));
     d2 = std::max(d2, std::abs(sol[2][k] - sol[0][k]));
+    d3 = std::max(d3, std::abs(sol[3][k] - sol[0][k]));
   }
-  std::printf("largest difference from mg-cg: jacobi-cg %.2e, eigen-ic-cg %.2e (of the largest |p|)\n", d1 / scale,
-              d2 / scale);
+  std::printf(
+      "largest difference from mg-cg: jacobi-cg %.2e, eigen-ic-cg %.2e, mg-cg-double %.2e (of the largest |p|)\n",
+      d1 / scale, d2 / scale, d3 / scale);
   for (std::size_t k = 0; k < sol[0].size(); ++k) {
     EXPECT_NEAR(sol[1][k], sol[0][k], 5e-11 * scale);
     EXPECT_NEAR(sol[2][k], sol[0][k], 5e-11 * scale);
+    EXPECT_NEAR(sol[3][k], sol[0][k], 5e-11 * scale);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(ClosedAndOpen, PoissonCase, ::testing::Values(false, true));
+
+// The V-cycle in single precision (mg-cg) against the same V-cycle in double (mg-cg-double): CG
+// stays in double, so both reach the tolerance and their solutions agree within it; the float
+// preconditioner differs from the double one by rounding, which costs CG iterations only where
+// the tolerance nears what a float V-cycle resolves. Measured (iterations double / single):
+// the 96 x 48 water under air, closed and open, 6/6 at 1e-8 and 8/9, 8/8 at 1e-12; the 128 x 96
+// tank with twenty air pockets 27/28 at 1e-8, 30/34 at 1e-10, 33/44 at 1e-12 (on the paper's
+// aerated one-way system at 30.36 s: 61/63 at 1e-8, 76/80 at 1e-10). Bounds: at 1e-8, the
+// paper's tolerance, at most 1.1x + 1 the double's; at 1e-12 at most 1.5x; solutions within 1e-10
+// of the largest |p| at 1e-12.
+TEST(Poisson, SinglePrecisionVCycleReachesWhatTheDoubleOneReaches) {
+  struct Scene {
+    const char* name;
+    Stencil A;
+  };
+  std::vector<Scene> scenes;
+  scenes.push_back({"water under air, closed", water_under_air(96, 48, false)});
+  scenes.push_back({"water under air, open top", water_under_air(96, 48, true)});
+  scenes.push_back({"twenty air pockets", test::bubbly_water(128, 96, 20, 3)});
+  for (const Scene& sc : scenes)
+    for (const double tol : {1e-8, 1e-10, 1e-12}) {
+      const int N = sc.A.nx * sc.A.ny;
+      std::mt19937 rng(11);
+      std::uniform_real_distribution<double> U(-1, 1);
+      std::vector<double> b0(N);
+      for (auto& x : b0) x = U(rng);
+      std::vector<double> p[2];
+      int iterations[2] = {0, 0};
+      const char* kinds[2] = {"mg-cg-double", "mg-cg"};
+      for (int k = 0; k < 2; ++k) {
+        PoissonSolver s(kinds[k]);
+        std::vector<double> b = b0;
+        p[k].assign(N, 0.0);
+        const SolveStats st = s.solve(sc.A, b, p[k], tol, 500);
+        iterations[k] = st.iterations;
+        EXPECT_LE(residual(sc.A, b, p[k]), 2 * tol) << sc.name << ", " << kinds[k];
+        if (sc.A.singular) {
+          double m = 0;
+          for (double x : p[k]) m += x;
+          for (double& x : p[k]) x -= m / N;
+        }
+      }
+      double scale = 0, diff = 0;
+      for (int c = 0; c < N; ++c)
+        scale = std::max(scale, std::abs(p[0][c])), diff = std::max(diff, std::abs(p[1][c] - p[0][c]));
+      std::printf("%s, %.0e: double V-cycle %d iterations, single %d; solutions %.2e apart (of the largest |p|)\n",
+                  sc.name, tol, iterations[0], iterations[1], diff / scale);
+      if (tol == 1e-8) {
+        EXPECT_LE(iterations[1], 1.1 * iterations[0] + 1) << sc.name;
+      }
+      if (tol == 1e-12) {
+        EXPECT_LE(iterations[1], 1.5 * iterations[0]) << sc.name;
+        EXPECT_LE(diff, 1e-10 * scale) << sc.name;
+      }
+    }
+}
 
 TEST(Poisson, UnknownSolverIsRefused) { EXPECT_THROW(PoissonSolver("sor"), std::invalid_argument); }
 
