@@ -36,7 +36,13 @@
 namespace flume {
 
 namespace {
-inline double van_leer(double a, double b) { return a * b > 0 ? 2 * a * b / (a + b) : 0.0; }
+// van Leer's limited slope of the one-sided slopes a / h1 and b / h2 (differences a, b over the
+// distances h1, h2): 2 p q / (p + q) for p q > 0, else 0, written 2 a b / (a h2 + b h1) so that a
+// slope costs one division instead of three (the divisions were most of this term's time).
+inline double van_leer(double a, double b, double h1, double h2) {
+  const double ab = a * b;
+  return ab > 0 ? 2 * ab / (a * h2 + b * h1) : 0.0;
+}
 
 // Densities of a slope's three faces within this factor: one phase (see the header).
 constexpr double kOnePhase = 2.0;
@@ -74,10 +80,10 @@ class Advection final : public MomentumTerm {
         const int k = g.fx(i, j);
         const bool in = i > 0 && i < nx;
         sux_[k] = in && one(ru[k - 1], ru[k], ru[k + 1])
-                      ? van_leer((u[k] - u[k - 1]) / g.dx[i - 1], (u[k + 1] - u[k]) / g.dx[i])
+                      ? van_leer(u[k] - u[k - 1], u[k + 1] - u[k], g.dx[i - 1], g.dx[i])
                       : 0.0;
         suy_[k] = in && j > 0 && j < ny - 1 && one(ru[k - (nx + 1)], ru[k], ru[k + (nx + 1)])
-                      ? van_leer((u[k] - u[k - (nx + 1)]) / g.dyv[j], (u[k + (nx + 1)] - u[k]) / g.dyv[j + 1])
+                      ? van_leer(u[k] - u[k - (nx + 1)], u[k + (nx + 1)] - u[k], g.dyv[j], g.dyv[j + 1])
                       : 0.0;
       }
     });
@@ -85,10 +91,10 @@ class Advection final : public MomentumTerm {
       for (int i = 0; i < nx; ++i) {
         const int k = g.fy(i, j);
         svy_[k] = j > 0 && j < ny && one(rv[k - nx], rv[k], rv[k + nx])
-                      ? van_leer((v[k] - v[k - nx]) / g.dy[j - 1], (v[k + nx] - v[k]) / g.dy[j])
+                      ? van_leer(v[k] - v[k - nx], v[k + nx] - v[k], g.dy[j - 1], g.dy[j])
                       : 0.0;
         svx_[k] = i > 0 && i < nx - 1 && one(rv[k - 1], rv[k], rv[k + 1])
-                      ? van_leer((v[k] - v[k - 1]) / g.dxu[i], (v[k + 1] - v[k]) / g.dxu[i + 1])
+                      ? van_leer(v[k] - v[k - 1], v[k + 1] - v[k], g.dxu[i], g.dxu[i + 1])
                       : 0.0;
       }
     });

@@ -819,13 +819,15 @@ void Flume::project(double dt) {
     return ap_.Ay[k] * g.dx[i] * (by ? by[k] : 1.0) / (f_.rho_v[k] * g.dyv[j]);
   };
   for_rows(ny, long(nx) * ny, [&](int j) {
+    double ke_before = 0;  // the east face's coefficient of the cell before: this cell's west face's
     for (int i = 0; i < nx; ++i) {
       const int c = g.c(i, j);
       const int w = g.fx(i, j), e = g.fx(i + 1, j), s = g.fy(i, j), n = g.fy(i, j + 1);
       b_[c] =
           (ap_.Ax[w] * f_.u[w] - ap_.Ax[e] * f_.u[e]) * g.dy[j] + (ap_.Ay[s] * f_.v[s] - ap_.Ay[n] * f_.v[n]) * g.dx[i];
-      const double kw = ap_.Ax[w] == 0.0 || (i == 0 && !open_l) ? 0.0 : kx(i, j);
+      const double kw = i > 0 ? ke_before : ap_.Ax[w] == 0.0 || !open_l ? 0.0 : kx(i, j);
       const double ke = ap_.Ax[e] == 0.0 || (i == nx - 1 && !open_r) ? 0.0 : kx(i + 1, j);
+      ke_before = ke;
       const double ks = ap_.Ay[s] == 0.0 || (j == 0 && !open_b) ? 0.0 : ky(i, j);
       const double kn = ap_.Ay[n] == 0.0 || (j == ny - 1 && !open_t) ? 0.0 : ky(i, j + 1);
       A_.d[c] = kw + ke + ks + kn;

@@ -52,11 +52,13 @@ class Viscosity final : public MomentumTerm {
     tyy_.resize(g.cells());
     txy_.resize(std::size_t(nx + 1) * (ny + 1));
     const long cells = long(nx) * ny;
+    inverses(g);
+    const double *idx = idx_.data(), *idy = idy_.data(), *idxu = idxu_.data(), *idyv = idyv_.data();
     for_rows(ny, cells, [&](int j) {
       for (int i = 0; i < nx; ++i) {
         const int c = g.c(i, j);
-        txx_[c] = 2 * f.mu[c] * (u[g.fx(i + 1, j)] - u[g.fx(i, j)]) / g.dx[i];
-        tyy_[c] = 2 * f.mu[c] * (v[g.fy(i, j + 1)] - v[g.fy(i, j)]) / g.dy[j];
+        txx_[c] = 2 * f.mu[c] * (u[g.fx(i + 1, j)] - u[g.fx(i, j)]) * idx[i];
+        tyy_[c] = 2 * f.mu[c] * (v[g.fy(i, j + 1)] - v[g.fy(i, j)]) * idy[j];
       }
     });
     const bool noslip_l = fl.side(kLeft).no_slip();
@@ -77,24 +79,24 @@ class Viscosity final : public MomentumTerm {
               mu += f.mu[g.c(ii, jj)];
               ++m;
             }
-        mu /= m;
+        mu = m == 4 ? 0.25 * mu : mu / m;
         double dudy, dvdx;
         if (bottom || top) {
           const bool noslip = bottom ? noslip_b : noslip_t;
           if (!noslip) continue;
           const int jc = bottom ? 0 : ny - 1;
-          dudy = (bottom ? 1.0 : -1.0) * u[g.fx(i, jc)] / g.dyv[j];
+          dudy = (bottom ? 1.0 : -1.0) * u[g.fx(i, jc)] * idyv[j];
           dvdx = 0.0;
         } else {
-          dudy = (u[g.fx(i, j)] - u[g.fx(i, j - 1)]) / g.dyv[j];
+          dudy = (u[g.fx(i, j)] - u[g.fx(i, j - 1)]) * idyv[j];
           if (left || right) {
             const bool noslip = left ? noslip_l : noslip_r;
             if (!noslip) continue;
             const int ic = left ? 0 : nx - 1;
-            dvdx = (left ? 1.0 : -1.0) * v[g.fy(ic, j)] / g.dxu[i];
+            dvdx = (left ? 1.0 : -1.0) * v[g.fy(ic, j)] * idxu[i];
             dudy = 0.0;
           } else {
-            dvdx = (v[g.fy(i, j)] - v[g.fy(i - 1, j)]) / g.dxu[i];
+            dvdx = (v[g.fy(i, j)] - v[g.fy(i - 1, j)]) * idxu[i];
           }
         }
         txy_[i + (nx + 1) * j] = mu * (dudy + dvdx);
@@ -104,8 +106,8 @@ class Viscosity final : public MomentumTerm {
       for (int i = 1; i < nx; ++i) {
         const int k = g.fx(i, j);
         if (ap.Ax[k] == 0.0) continue;
-        const double dtxx = (txx_[g.c(i, j)] - txx_[g.c(i - 1, j)]) / g.dxu[i];
-        const double dtxy = (txy_[i + (nx + 1) * (j + 1)] - txy_[i + (nx + 1) * j]) / g.dy[j];
+        const double dtxx = (txx_[g.c(i, j)] - txx_[g.c(i - 1, j)]) * idxu[i];
+        const double dtxy = (txy_[i + (nx + 1) * (j + 1)] - txy_[i + (nx + 1) * j]) * idy[j];
         au[k] += (dtxx + dtxy) / f.rho_u[k];
       }
     });
@@ -114,15 +116,26 @@ class Viscosity final : public MomentumTerm {
       for (int i = 0; i < nx; ++i) {
         const int k = g.fy(i, j);
         if (ap.Ay[k] == 0.0) continue;
-        const double dtyy = (tyy_[g.c(i, j)] - tyy_[g.c(i, j - 1)]) / g.dyv[j];
-        const double dtxy = (txy_[(i + 1) + (nx + 1) * j] - txy_[i + (nx + 1) * j]) / g.dx[i];
+        const double dtyy = (tyy_[g.c(i, j)] - tyy_[g.c(i, j - 1)]) * idyv[j];
+        const double dtxy = (txy_[(i + 1) + (nx + 1) * j] - txy_[i + (nx + 1) * j]) * idx[i];
         av[k] += (dtyy + dtxy) / f.rho_v[k];
       }
     });
   }
 
  private:
+  // The grid's inverse spacings, once (multiplying instead of dividing: the divisions were most
+  // of this term's time): 1/dx, 1/dy, 1/dxu, 1/dyv.
+  void inverses(const Grid& g) {
+    if (idx_.size() == std::size_t(g.nx) && idy_.size() == std::size_t(g.ny)) return;
+    auto inv = [](const std::vector<double>& h, std::vector<double>& out) {
+      out.resize(h.size());
+      for (std::size_t k = 0; k < h.size(); ++k) out[k] = h[k] > 0 ? 1 / h[k] : 0.0;
+    };
+    inv(g.dx, idx_), inv(g.dy, idy_), inv(g.dxu, idxu_), inv(g.dyv, idyv_);
+  }
   std::vector<double> txx_, tyy_, txy_;
+  std::vector<double> idx_, idy_, idxu_, idyv_;
   mutable std::vector<double> inv_dx2_;  // 1 / dx^2 of each column (max_dt)
 };
 }  // namespace
