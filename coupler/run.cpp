@@ -24,6 +24,8 @@
 #include "case_settings.hpp"
 #include "cosim/case.hpp"
 #include "cosim/checkpoint.hpp"
+#include "cosim/cli.hpp"
+#include "cosim/cpus.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "scheme.hpp"
@@ -167,6 +169,7 @@ constexpr const char* kRestartMayChange[] = {"run.end_time",
                                              "coupling.growth_windows",
                                              "coupling.checkpoint_interval",
                                              "coupling.heartbeat_timeout",
+                                             "coupling.pin_cores",
                                              "flume.solver.poisson",
                                              "flume.solver.tolerance",
                                              "flume.solver.threads",
@@ -292,10 +295,25 @@ int run_case(const cosim::RunOptions& o) {
     if (restart) a.insert(a.end(), {"--restart", from});
     return a;
   };
+  // Each solver pins itself to its CPUs before its threads start (COSIM_PIN_CPUS, read by
+  // cli_main); the coupler sits beside the DEM.
+  const CorePlan cores = c.flag("coupling.pin_cores") ? plan_cores(static_cast<int>(c.integer("flume.solver.threads")),
+                                                                   static_cast<int>(c.integer("dem.threads")))
+                                                      : CorePlan{{}, {}, "coupling.pin_cores = false"};
   std::vector<Child> children;
+  if (cores.pinned()) setenv("COSIM_PIN_CPUS", cosim::cpu_list(cores.flume).c_str(), 1);
   children.push_back(
       spawn("flume", bin + "/flume", args_for((run_dir / "flume.h5").string(), restart ? restart->flume : "")));
+  if (cores.pinned()) setenv("COSIM_PIN_CPUS", cosim::cpu_list(cores.dem).c_str(), 1);
   children.push_back(spawn("dem", bin + "/dem", args_for((run_dir / "dem.h5").string(), restart ? restart->dem : "")));
+  unsetenv("COSIM_PIN_CPUS");
+  if (cores.pinned()) {
+    cosim::pin_to(cores.dem);
+    log(fmt::format("cores (coupling.pin_cores): the flume on CPU {}, the DEM and the coupler on CPU {}",
+                    cosim::cpu_list(cores.flume), cosim::cpu_list(cores.dem)));
+  } else {
+    log("cores: not pinned (" + cores.why_not + ")");
+  }
   if (restart)
     log(fmt::format("continuing from the checkpoint of window {} (t = {:.9g} s): {}", restart->window, restart->t,
                     restart->coupler));

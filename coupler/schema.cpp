@@ -40,6 +40,12 @@ void declare_coupling_keys(Schema& s) {
             "Windows between checkpoints (RUN/checkpoints/: flume, dem and coupler state at the end of every this "
             "many-th window; `coupler run CASE --restart RUN/` continues from the last); 0: none. 1000 windows: a "
             "simulated second at the 1 ms windows of the explicit schemes, under 1 % of the run's time to write.");
+  s.boolean("coupling.pin_cores", true,
+            "Give the flume and the DEM cores of their own (CPU affinity: the flume the first flume.solver.threads "
+            "of the coupler's allowed CPUs, the DEM the next dem.threads, the coupler beside the DEM), so that a side "
+            "woken for its window finds its core idle instead of waiting for a busy core's scheduler tick; only "
+            "when the allowed CPUs are enough and flume.solver.threads is not 0 (and not inside a study running "
+            "jobs side by side). false: the scheduler places them.");
   s.integer("coupling.max_panels", 4096, "-", Range::closed(1, 1 << 24),
             "Most panels the shared-memory segment holds (the flume's caisson panels must fit).");
 }

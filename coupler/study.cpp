@@ -473,6 +473,8 @@ int run_study(const cosim::RunOptions& o, bool quick, int jobs) {
     std::ofstream(run / "job.sh") << script;
     pending.push_back(i);
   }
+  // coupled jobs side by side must not pin their solvers to the same cores (coupling.pin_cores)
+  if (jobs > 1) setenv("COSIM_NO_PIN", "1", 1);
   log(fmt::format("{}: {} runs in {}, {} done, {} to run ({} at a time)", s.name, s.jobs.size(), dir.string(),
                   s.jobs.size() - pending.size(), pending.size(), jobs));
 

@@ -7,9 +7,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
+#include "cosim/cli.hpp"
+#include "cosim/cpus.hpp"
 #include "cosim/errors.hpp"
 
 extern char** environ;
@@ -39,6 +42,28 @@ Child spawn(const std::string& name, const std::string& exe, const std::vector<s
     throw cosim::RunError(fmt::format("cannot start {}: {}", exe, std::strerror(rc)));
   c.running = true;
   return c;
+}
+
+CorePlan plan_cores(int flume_threads, int dem_threads) {
+  CorePlan p;
+  if (std::getenv("COSIM_NO_PIN")) {
+    p.why_not = "jobs side by side";
+    return p;
+  }
+  if (flume_threads < 1) {
+    p.why_not = "flume.solver.threads = 0";
+    return p;
+  }
+  const std::vector<int> cpus = cosim::allowed_cpus();
+  const std::size_t nf = std::size_t(flume_threads), nd = std::size_t(std::max(1, dem_threads));
+  if (cpus.size() < nf + nd) {
+    p.why_not = fmt::format("{} allowed CPU{}, the solvers' threads need {}", cpus.size(), cpus.size() == 1 ? "" : "s",
+                            nf + nd);
+    return p;
+  }
+  p.flume.assign(cpus.begin(), cpus.begin() + long(nf));
+  p.dem.assign(cpus.begin() + long(nf), cpus.begin() + long(nf + nd));
+  return p;
 }
 
 bool succeeded(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }

@@ -19,6 +19,17 @@ std::string own_bin_dir();
 /// Start `exe` with `args`; stdout and stderr are inherited, so their log lines reach the user.
 Child spawn(const std::string& name, const std::string& exe, const std::vector<std::string>& args);
 
+/// Cores of their own for the solvers (coupling.pin_cores): the flume the first `flume_threads`
+/// of this process's allowed CPUs, the DEM the next `dem_threads`. Empty sets, and `why_not`, when
+/// there are too few CPUs, flume_threads is 0 (all cores) or COSIM_NO_PIN is set (a study running
+/// jobs side by side).
+struct CorePlan {
+  std::vector<int> flume, dem;
+  std::string why_not;
+  bool pinned() const { return !flume.empty(); }
+};
+CorePlan plan_cores(int flume_threads, int dem_threads);
+
 /// Whether the child still runs; an ended one is reaped at once (its status kept).
 bool still_running(Child& c);
 

@@ -15,6 +15,8 @@
 #include "case_scene.hpp"
 #include "cosim/case.hpp"
 #include "cosim/checkpoint.hpp"
+#include "cosim/cli.hpp"
+#include "cosim/cpus.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
@@ -45,6 +47,7 @@ double check_time_step(const cosim::Case& c, CaseScene& cs, bool quiet) {
       std::count_if(s.particles.flags.begin(), s.particles.flags.end(), [](std::uint8_t f) { return f & kFixed; }),
       std::count_if(s.particles.body.begin(), s.particles.body.end(), [](int b) { return b >= 0; }), s.bodies.size(),
       s.walls.size(), s.materials.size(), s.settings.thickness));
+  log(fmt::format("threads {} on CPU {}", s.settings.threads, cosim::cpu_list(cosim::allowed_cpus())));
   log(contact_kernels_text(s.particles));
   for (const PairStability& p : rep.pairs) {
     const PairLaw& L = s.laws(p.a, p.b);

@@ -18,6 +18,8 @@
 
 #include "cosim/case.hpp"
 #include "cosim/checkpoint.hpp"
+#include "cosim/cli.hpp"
+#include "cosim/cpus.hpp"
 #include "cosim/errors.hpp"
 #include "cosim/h5.hpp"
 #include "cosim/xdmf.hpp"
@@ -511,8 +513,9 @@ int run_case(const cosim::RunOptions& o) {
   const auto lim = fl.stability_limits();
   std::string lims;
   for (std::size_t k = 0; k < lim.size(); ++k) lims += fmt::format("{} {:.3g} s; ", fl.limit_names()[k], lim[k]);
-  log(fmt::format("water volume {:.6g} m^2 per m; dt limits at rest: {}threads {}; pressure solver {}",
-                  fl.water_volume(), lims, thread_count(), cfg.numerics.poisson_solver));
+  log(fmt::format("water volume {:.6g} m^2 per m; dt limits at rest: {}threads {} on CPU {}; pressure solver {}",
+                  fl.water_volume(), lims, thread_count(), cosim::cpu_list(cosim::allowed_cpus()),
+                  cfg.numerics.poisson_solver));
   for (int k = 0; k < 4; ++k)
     if (fl.side(Side(k)).has_net_flux()) log(fl.side(Side(k)).describe());
   if (!fl.wave_source_text().empty()) log(fl.wave_source_text());

@@ -1,6 +1,6 @@
 # Code the three executables share: case files, HDF5 and XDMF output, the command-line frame.
 add_library(cosim_shared STATIC
-  case.cpp h5.cpp checkpoint.cpp xdmf.cpp interrupt.cpp run_schema.cpp columns.cpp
+  case.cpp h5.cpp checkpoint.cpp xdmf.cpp interrupt.cpp run_schema.cpp columns.cpp cpus.cpp
   ${CMAKE_BINARY_DIR}/generated/version.cpp)
 add_dependencies(cosim_shared cosim_version_file)
 set_source_files_properties(${CMAKE_BINARY_DIR}/generated/version.cpp PROPERTIES GENERATED TRUE)

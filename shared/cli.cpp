@@ -16,6 +16,7 @@
 #include <iostream>
 
 #include "cosim/case.hpp"
+#include "cosim/cpus.hpp"
 #include "cosim/errors.hpp"
 
 namespace cosim {
@@ -76,6 +77,9 @@ int guarded_main(const char* program, const std::function<int()>& body) {
 int cli_main(const std::string& program, const std::string& description, int argc, char** argv,
              const std::vector<Subcommand>& subcommands) {
   install_signal_handlers();
+  // Started by the coupler with cores of its own (coupling.pin_cores): take them before any
+  // thread starts, so OpenMP's threads inherit them.
+  if (const char* pin = std::getenv("COSIM_PIN_CPUS"); pin && program != "coupler") pin_to(parse_cpu_list(pin));
   // Started by the coupler: stop (SIGTERM, so files flush) if the coupler dies, even by SIGKILL.
   const char* parent = std::getenv("COSIM_PARENT_PID");
   if (parent && program != "coupler") {

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cosim/cli.hpp"
+#include "cosim/cpus.hpp"
 #include "cosim/h5.hpp"
 #include "dem_cli.hpp"
 
@@ -375,6 +377,67 @@ TEST(Faults, CtrlCStopsTheRunWith130) {
     EXPECT_GE(interface.size() + 1, windows.size()) << w.name;
     EXPECT_TRUE(std::filesystem::exists(kOut + "/" + w.name + "/run.h5")) << w.name;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// coupling.pin_cores: each solver takes CPUs of its own before its threads start, and says so in
+// its start-up log ("threads 1 on CPU 0"); the coupler sits beside the DEM. Measured on the paper's
+// case (the stretch 39.1-40 s, 1,222 windows): the time between the two solvers' windows 450 us a
+// window on average unpinned (median 119, 99th percentile 4.3 ms: a woken side queued behind a busy
+// core until its tick), 108 us pinned (median 98, 99th percentile 238 us).
+std::string log_line_with(const std::string& out, const std::string& what) {
+  const std::size_t at = out.find(what);
+  if (at == std::string::npos) return "";
+  const std::size_t end = out.find('\n', at);
+  return out.substr(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
+TEST(Cores, EachSolverGetsCpusOfItsOwn) {
+  const std::vector<int> cpus = cosim::allowed_cpus();
+  auto run = [&](const std::string& name, const std::string& env, const std::string& sets) {
+    std::filesystem::remove_all(kOut + "/" + name);
+    return sh(env + kBin + "/coupler run " + kCase + " --out " + kOut + "/" + name + " --set run.end_time=0.01 " +
+              sets);
+  };
+  const Result pinned = run("cores_pinned", "", "");
+  ASSERT_EQ(pinned.code, 0) << pinned.output;
+  const std::string flume = log_line_with(pinned.output, "; threads 1 on CPU "),
+                    dem = log_line_with(pinned.output, "[dem] threads 1 on CPU ");
+  std::printf("%s\n%s\n", flume.c_str(), dem.c_str());
+  if (cpus.size() >= 2) {
+    EXPECT_NE(pinned.output.find("the flume on CPU " + std::to_string(cpus[0]) + ", the DEM and the coupler on CPU " +
+                                 std::to_string(cpus[1])),
+              std::string::npos)
+        << pinned.output;
+    EXPECT_NE(pinned.output.find("threads 1 on CPU " + std::to_string(cpus[0]) + ";"), std::string::npos) << flume;
+    EXPECT_NE(pinned.output.find("[dem] threads 1 on CPU " + std::to_string(cpus[1]) + "\n"), std::string::npos) << dem;
+  } else {
+    EXPECT_NE(pinned.output.find("cores: not pinned (1 allowed CPU"), std::string::npos) << pinned.output;
+  }
+  // off: both on every allowed CPU
+  const std::string all = cosim::cpu_list(cpus);
+  const Result off = run("cores_off", "", "--set coupling.pin_cores=false");
+  ASSERT_EQ(off.code, 0) << off.output;
+  EXPECT_NE(off.output.find("cores: not pinned (coupling.pin_cores = false)"), std::string::npos) << off.output;
+  EXPECT_NE(off.output.find("threads 1 on CPU " + all + ";"), std::string::npos) << off.output;
+  EXPECT_NE(off.output.find("[dem] threads 1 on CPU " + all + "\n"), std::string::npos) << off.output;
+  // a study running coupled jobs side by side: not pinned
+  const Result study = run("cores_study", "COSIM_NO_PIN=1 ", "");
+  ASSERT_EQ(study.code, 0) << study.output;
+  EXPECT_NE(study.output.find("cores: not pinned (jobs side by side)"), std::string::npos) << study.output;
+}
+
+TEST(Cores, CpuListsReadBackWhatTheyWrite) {
+  EXPECT_EQ(cosim::cpu_list({0}), "0");
+  EXPECT_EQ(cosim::cpu_list({0, 1}), "0,1");
+  EXPECT_EQ(cosim::cpu_list({0, 1, 2, 3, 6, 8, 9}), "0-3,6,8,9");
+  for (const std::vector<int>& v : {std::vector<int>{0}, {0, 1}, {0, 1, 2, 3, 6, 8, 9}, {5, 7, 8, 9, 10}})
+    EXPECT_EQ(cosim::parse_cpu_list(cosim::cpu_list(v)), v);
+  EXPECT_TRUE(cosim::parse_cpu_list("1,x").empty());
+  EXPECT_TRUE(cosim::parse_cpu_list("3-").empty());
 }
 
 }  // namespace
