@@ -73,6 +73,12 @@ void Simulation::checkpoint(cosim::Archive& a) {
                  {"fx", &p.fx},
                  {"fy", &p.fy},
                  {"torque", &p.torque}});
+    // a stone parked after falling out of the scene is fixed from then on (not in checkpoints
+    // written before)
+    if (a.writing() || a.has("flags")) {
+      a.io("flags", p.flags);
+      io_sized(a, {{"inv_mass", &p.inv_mass}, {"inv_inertia", &p.inv_inertia}});
+    }
   }
   Bodies& b = scene_.bodies;
   {

@@ -38,6 +38,7 @@ struct SuperquadricShapes {
 enum ParticleFlag : std::uint8_t {
   kFixed = 1,         // a ground element: never moves (inv_mass = inv_inertia = 0)
   kLockRotation = 2,  // translates only (inv_inertia = 0)
+  kFallen = 4,        // fell past every support and was parked there (fixed from then on; dem run)
 };
 
 /// Discs. Hot arrays, one entry per disc; 13 doubles + 2 ints + 1 byte = 113 bytes per disc.

@@ -623,6 +623,40 @@ int run_case(const cosim::RunOptions& o) {
     out.snapshot();
     out.series(0.0);
   }
+  // A free stone that falls past every support (the walls' and the fixed particles' lowest
+  // point, by 10 of its radii and at least 0.1 m) can never come back: the scene has no floor
+  // where it left. It is parked there (fixed, at rest; flag kFallen), with a warning the first
+  // time: left falling, it would run to y = -390 m in 11 s (the paper's case before its bed
+  // reached the berm), make the kinetic energy meaningless and stretch the neighbour grid over
+  // the whole fall, so that every stone shares a few huge cells (the DEM 3x slower).
+  double floor_y = std::numeric_limits<double>::infinity();
+  for (const Segment& w : sim.scene().walls) floor_y = std::min({floor_y, w.y0, w.y1});
+  {
+    const Particles& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.is_fixed(i) && p.body[i] < 0) floor_y = std::min(floor_y, p.y[i] - p.radius[i]);
+  }
+  bool fall_warned = false;
+  auto park_fallen = [&] {
+    if (!std::isfinite(floor_y)) return;  // no support at all: free flight is the scene
+    Particles& p = sim.scene().particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.body[i] >= 0 || (p.flags[i] & kFixed)) continue;
+      if (!(p.y[i] < floor_y - std::max(0.1, 10 * p.radius[i]))) continue;
+      if (!fall_warned)
+        cosim::log_line(
+            kProgram, false,
+            fmt::format("warning: t = {:.6g} s: particle {} (x {:.4g} m, y {:.4g} m, falling at {:.3g} m/s) "
+                        "has fallen past every wall and fixed particle (the lowest at y = {:.4g} m): the "
+                        "scene has no floor there; it is parked where it is (fixed, at rest), and so is "
+                        "any other that falls; warned once, counted at the end",
+                        sim.time(), i, p.x[i], p.y[i], -p.vy[i], floor_y));
+      fall_warned = true;
+      p.flags[i] |= kFixed | kFallen;
+      p.inv_mass[i] = p.inv_inertia[i] = 0.0;
+      p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+    }
+  };
   // After each step: overlap watch, the finite check, the rows that are due (and at the last step).
   auto after_step = [&](long k, double step_dt, bool last) {
     const double ov = sim.contacts().max_overlap_ratio;
@@ -642,6 +676,7 @@ int run_case(const cosim::RunOptions& o) {
     bool state_finite = true;
     if (series || snapshot || k % kFiniteCheckEvery == 0) {
       const auto c0 = std::chrono::steady_clock::now();
+      park_fallen();
       state_finite = sim.state_is_finite();
       check_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
       ++checks;
@@ -720,6 +755,13 @@ int run_case(const cosim::RunOptions& o) {
                     fmt::format("superquadric contact-point searches {}: {:.3g} Newton iterations each, {} fell back "
                                 "to sampling",
                                 st.searches, double(st.iterations) / st.searches, st.fallbacks));
+  {
+    const auto& fl = sim.particles().flags;
+    if (const long fallen = std::count_if(fl.begin(), fl.end(), [](std::uint8_t f) { return f & kFallen; }))
+      cosim::log_line(kProgram, false,
+                      fmt::format("{} particle{} fell out of the scene and {} parked below y = {:.4g} m", fallen,
+                                  fallen == 1 ? "" : "s", fallen == 1 ? "was" : "were", floor_y));
+  }
   cosim::log_line(kProgram, o.quiet && worst <= warn_at,
                   fmt::format("largest overlap {:.2f} % of the smaller diameter (t = {:.4g} s){}", 100 * worst,
                               worst_time, worst > warn_at ? ": above dem.overlap_warning" : ""));

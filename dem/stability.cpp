@@ -42,7 +42,7 @@ StabilityReport stability_report(const Scene& s) {
   // (cases/stability/stiff_contact.toml).
   std::vector<int> side_members(B.size(), 1);
   for (std::size_t b = 0; b < B.size(); ++b)
-    for (const auto [ex, ey] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+    for (const auto& [ex, ey] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
       double reach = -kInf;
       for (std::size_t i = 0; i < p.size(); ++i)
         if (p.body[i] == static_cast<int>(b))

@@ -4,13 +4,15 @@
 // - overlaps at the start above dem.initial_overlap_limit are found (start_overlap.hpp), except
 //   between discs restarted from a dem.h5 (they carry their springs);
 // - a non-finite position, velocity or force is found and named, and the `dem` executable stops
-//   with exit 1 before it writes one (dem.h5 stays readable and finite).
+//   with exit 1 before it writes one (dem.h5 stays readable and finite);
+// - a stone that falls past every support is parked, with a warning (`dem run`).
 #include <gtest/gtest.h>
 
 #include "../common/scratch.hpp"
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "../common/h5_checks.hpp"
@@ -141,6 +143,42 @@ TEST(DemGuards, ExecutableStopsARunawayBeforeWritingIt) {
   cosim::test::expect_finite_datasets(
       out, {"/particles/state", "/caisson/position", "/caisson/velocity", "/diagnostics/kinetic_energy"});
   EXPECT_FALSE(cosim::h5::exists(out, "/restart/velocity"));  // a non-finite state is no restart
+}
+
+// A disc beside the end of the only wall has nothing under it: it falls past every support
+// and, left alone, would be at y = -4.9 m after 1 s (the paper's case lost stones so: they fell
+// to y = -390 m in 11 s, the neighbour grid stretched over the fall and the DEM ran 3x slower).
+// dem run parks it 0.1 m below the wall (fixed, at rest), warns once and counts it; the disc on
+// the wall is not touched.
+TEST(DemGuards, AStoneThatFallsOutOfTheSceneIsParked) {
+  std::filesystem::create_directories(kOut + "/fall");
+  const std::string toml = kOut + "/fall/case.toml", out = kOut + "/fall/dem.h5";
+  std::ofstream(toml) << "[run]\nend_time = 1.0\n[dem]\ndt = 2e-5\n"
+                         "[[dem.wall]]\npoints = [0.0, 0.0, 1.0, 0.0]\n"
+                         "[[dem.disc]]\nx = 0.5\ny = 0.01\ndiameter = 0.02\n"
+                         "[[dem.disc]]\nx = 1.5\ny = 0.01\ndiameter = 0.02\n";
+  const auto r = cosim::test::run_command(kBin + "/dem run " + toml + " --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("particle 1 (x 1.5 m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("has fallen past every wall and fixed particle (the lowest at y = 0 m)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("1 particle fell out of the scene and was parked below y = 0 m"), std::string::npos)
+      << r.output;
+  std::vector<std::uint64_t> dims;
+  const auto state = cosim::h5::read(out, "/particles/state", &dims);  // (snapshots, N, 3): x, y, theta
+  ASSERT_EQ(dims.size(), 3u);
+  const std::size_t last = (dims[0] - 1) * dims[1] * 3;
+  const double y_on_wall = state[last + 1], y_fallen = state[last + 3 + 1];
+  std::printf("at 1 s: the disc on the wall at y = %.6f m, the fallen one parked at y = %.4f m\n", y_on_wall, y_fallen);
+  EXPECT_NEAR(y_on_wall, 0.01, 0.002);  // resting on the wall, sunk by its weight
+  EXPECT_LT(y_fallen, -0.1);            // below the margin: 10 radii, at least 0.1 m
+  EXPECT_GT(y_fallen, -0.15);           // and stopped there, not at -4.9 m
+  const auto ke = cosim::h5::read(out, "/diagnostics/kinetic_energy", nullptr);
+  ASSERT_FALSE(ke.empty());
+  EXPECT_LT(ke.back(), 1e-6);  // both at rest
+  const auto flags = cosim::h5::read(out, "/restart/flags", nullptr);
+  ASSERT_EQ(flags.size(), 2u);
+  EXPECT_EQ(flags[1], 1.0 + 4.0);  // fixed | fallen
 }
 
 }  // namespace
