@@ -124,10 +124,11 @@ namespace {
 // The V-cycle with its arithmetic in T. In single precision (T = float) the smoothing and the
 // coarse corrections read and write half the bytes: a red-black sweep over the paper's grid size
 // (953 x 60) takes 0.91 ns a cell against 1.79 in double (tests/flume/bench_poisson.cpp, one
-// thread, the release build), the solve to 1e-8 31 % less time at the same iterations or two more. CG stays in double: its residual, search directions,
-// step lengths and the tolerance are as before; the preconditioner only has to approximate the
-// inverse, and a float one differs from the double one by rounding (~1e-7 relative), far inside
-// what CG tolerates (README, the pressure solve: iterations and time, single against double).
+// thread, the release build), and the solve to 1e-8 31 % less time at the same iterations or two
+// more. CG stays in double: its residual, search directions, step lengths and the tolerance are as
+// before; the preconditioner only has to approximate the inverse, and a float one differs from the
+// double one by rounding (~1e-7 relative), which costs CG iterations only near tolerances of 1e-12
+// (test Poisson.SinglePrecisionVCycleReachesWhatTheDoubleOneReaches; README, the pressure solve).
 // The coarse operators are built in double either way and rounded once.
 template <class T>
 struct VCycle final : MultigridPreconditioner {
