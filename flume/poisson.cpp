@@ -326,7 +326,7 @@ PoissonSolver::~PoissonSolver() = default;
 
 void PoissonSolver::precondition(const Stencil& A, const double* r, double* z) {
   if (mg_) {
-    mg_->apply(A, r, z);
+    (in_double_ ? mg_double_ : mg_)->apply(A, r, z);
   } else {
     for_rows(A.ny, long(A.nx) * A.ny, [&](int j) {
       for (int c = j * A.nx, c1 = c + A.nx; c < c1; ++c) z[c] = A.d[c] > 0 ? r[c] / A.d[c] : 0.0;
@@ -403,6 +403,7 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
     st.residual = bnorm > 0 ? std::sqrt(rr) / bnorm : 0.0;
     return finish();
   }
+  in_double_ = false;
   if (mg_) mg_->build(A);
   precondition(A, r_.data(), z_.data());
   for_rows(A.ny, N, [&](int j) {
@@ -425,6 +426,20 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
     });
     st.iterations = it;
     st.residual = std::sqrt(rr) / bnorm;
+    if (st.residual <= tol && st.went_double) {
+      // CG went on from b - A p with the double V-cycle: its own residual may then run below
+      // what b - A p can be; the solve is what b - A p says (converged, or at the floor)
+      const double recursive = st.residual;
+      const double r_true = std::sqrt(true_residual(A, b, p)) / bnorm;
+      st.floor = round_off_floor(A, b, p) / bnorm;
+      st.residual = std::max(recursive, r_true);
+      st.at_floor = r_true > tol;
+      if (r_true <= tol || r_true <= kFloorFactor * st.floor) return finish();
+      throw std::runtime_error(
+          fmt::format("pressure solve ({}) converged in its own residual {:.3g} but b - A p is {:.3g}, above "
+                      "flume.solver.tolerance = {:.3g} and 10x the round-off floor {:.3g}",
+                      kind_, recursive, r_true, tol, st.floor));
+    }
     if (st.residual <= tol) return finish();
     if (!std::isfinite(st.residual)) {
       st.finite = false;
@@ -447,6 +462,23 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
       st.residual = std::sqrt(rr) / bnorm;
       if (st.residual <= tol) return finish();
       st.floor = round_off_floor(A, b, p) / bnorm;
+      if (st.residual <= kFloorFactor * st.floor && kind_ == "mg-cg" && !in_double_) {
+        // The single-precision V-cycle limits how far CG gets: on the dam break at a/640 (8.4
+        // million cells) it stalled at 9.1e-9 where the double one reaches 1.2e-9 (test
+        // flume_fine_grid). Go on from b - A p with the double V-cycle.
+        if (!mg_double_) mg_double_ = std::make_unique<VCycle<double>>();
+        mg_double_->build(A);
+        in_double_ = true;
+        st.went_double = true;
+        ++st.restarts;
+        best = st.residual, best_it = it;
+        precondition(A, r_.data(), z_.data());
+        for_rows(A.ny, N, [&](int j) {
+          std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
+        });
+        rz = dot(r_, z_);
+        continue;
+      }
       if (st.residual <= kFloorFactor * st.floor) {
         st.at_floor = true;
         return finish();

@@ -49,6 +49,9 @@ struct SolveStats {
   /// floor eps || |A| |p| + |b| || / ||b|| (`floor`): the solve is as good as doubles allow.
   bool at_floor = false;
   int restarts = 0;  // CG restarted from b - A p after a stall
+  /// mg-cg: the solve stalled near the round-off floor with the single-precision V-cycle and went
+  /// on with the double one (whose floor is lower)
+  bool went_double = false;
   double floor = 0.0;
   bool finite = true;  // false: a NaN or Inf in b, p or A (the caller names the cell)
 };
@@ -78,6 +81,10 @@ class PoissonSolver {
  private:
   std::string kind_;
   std::unique_ptr<MultigridPreconditioner> mg_;
+  // mg-cg: the double V-cycle a solve goes on with when it stalls near the round-off floor with the
+  // single-precision one (built then, kept for later solves); `in_double_` for the solve under way
+  std::unique_ptr<MultigridPreconditioner> mg_double_;
+  bool in_double_ = false;
   std::vector<double> r_, z_, q_, s_;
   double active_ = 0;  // active cells of the operator being solved (singular case)
   void precondition(const Stencil& A, const double* r, double* z);
