@@ -405,11 +405,15 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
   }
   in_double_ = false;
   if (mg_) mg_->build(A);
-  precondition(A, r_.data(), z_.data());
-  for_rows(A.ny, N, [&](int j) {
-    std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
-  });
-  double rz = dot(r_, z_);
+  // CG's start from the residual in r_ (first, and after a restart): s = z = M r; returns r . z
+  auto start_from_residual = [&] {
+    precondition(A, r_.data(), z_.data());
+    for_rows(A.ny, N, [&](int j) {
+      std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
+    });
+    return dot(r_, z_);
+  };
+  double rz = start_from_residual();
   double best = kInfinity;
   int best_it = 0;
   for (int it = 1; it <= max_iter; ++it) {
@@ -472,11 +476,7 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
         st.went_double = true;
         ++st.restarts;
         best = st.residual, best_it = it;
-        precondition(A, r_.data(), z_.data());
-        for_rows(A.ny, N, [&](int j) {
-          std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
-        });
-        rz = dot(r_, z_);
+        rz = start_from_residual();
         continue;
       }
       if (st.residual <= kFloorFactor * st.floor) {
@@ -490,11 +490,7 @@ SolveStats PoissonSolver::solve(const Stencil& A, std::vector<double>& b, std::v
       } else {
         ++st.restarts;
         best = st.residual;
-        precondition(A, r_.data(), z_.data());
-        for_rows(A.ny, N, [&](int j) {
-          std::copy(z_.data() + long(j) * A.nx, z_.data() + long(j + 1) * A.nx, s_.data() + long(j) * A.nx);
-        });
-        rz = dot(r_, z_);
+        rz = start_from_residual();
         continue;
       }
     }

@@ -24,18 +24,16 @@ class Viscosity final : public MomentumTerm {
   double max_dt(const Flume& fl) const override {
     const Grid& g = fl.grid();
     const Fields& f = fl.fields();
-    if (inv_dx2_.size() != std::size_t(g.nx)) {
-      inv_dx2_.resize(std::size_t(g.nx));
-      for (int i = 0; i < g.nx; ++i) inv_dx2_[std::size_t(i)] = 1 / (g.dx[i] * g.dx[i]);
-    }
+    inverses(g);
     // the largest nu (1/dx^2 + 1/dy^2): one division a cell instead of three (measured: 2.5 % of
     // the paper's flume step went to this scan)
     const double most = max_rows(g.ny, g.cells(), 0.0, [&](int j) {
-      const double idy2 = 1 / (g.dy[j] * g.dy[j]);
+      const double idy2 = idy_[std::size_t(j)] * idy_[std::size_t(j)];
       const double* mu = f.mu.data() + std::size_t(g.c(0, j));
       const double* rho = f.rho.data() + std::size_t(g.c(0, j));
       double m = 0;
-      for (int i = 0; i < g.nx; ++i) m = std::max(m, mu[i] * (inv_dx2_[std::size_t(i)] + idy2) / rho[i]);
+      for (int i = 0; i < g.nx; ++i)
+        m = std::max(m, mu[i] * (idx_[std::size_t(i)] * idx_[std::size_t(i)] + idy2) / rho[i]);
       return m;
     });
     return most > 0 ? 0.5 / most : std::numeric_limits<double>::infinity();
@@ -126,7 +124,7 @@ class Viscosity final : public MomentumTerm {
  private:
   // The grid's inverse spacings, once (multiplying instead of dividing: the divisions were most
   // of this term's time): 1/dx, 1/dy, 1/dxu, 1/dyv.
-  void inverses(const Grid& g) {
+  void inverses(const Grid& g) const {
     if (idx_.size() == std::size_t(g.nx) && idy_.size() == std::size_t(g.ny)) return;
     auto inv = [](const std::vector<double>& h, std::vector<double>& out) {
       out.resize(h.size());
@@ -135,8 +133,7 @@ class Viscosity final : public MomentumTerm {
     inv(g.dx, idx_), inv(g.dy, idy_), inv(g.dxu, idxu_), inv(g.dyv, idyv_);
   }
   std::vector<double> txx_, tyy_, txy_;
-  std::vector<double> idx_, idy_, idxu_, idyv_;
-  mutable std::vector<double> inv_dx2_;  // 1 / dx^2 of each column (max_dt)
+  mutable std::vector<double> idx_, idy_, idxu_, idyv_;  // set once (inverses), read by max_dt and add
 };
 }  // namespace
 
