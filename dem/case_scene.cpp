@@ -491,6 +491,7 @@ void read_settings(const cosim::Case& c, Settings& st) {
     st.still_water_level = c.real("dem.water.level"), st.water_density = c.real("dem.water.density");
   st.skin = c.real("dem.skin");
   st.threads = static_cast<int>(c.integer("dem.threads"));
+  st.search_tolerance = c.real("dem.search_tolerance");
 }
 }  // namespace
 

@@ -161,8 +161,8 @@ void ThreadForces::resize(int threads, std::size_t n) {
 }
 
 ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws, NeighborList& nl,
-                            double dt, ThreadForces& scratch, int threads) {
-  Context c{p, walls, laws, nl, dt, scratch, threads, {}};
+                            double dt, ThreadForces& scratch, int threads, double sq_tolerance) {
+  Context c{p, walls, laws, nl, dt, scratch, threads, sq_tolerance, {}};
   const int kinds = shape_rows(p);
   if (kinds > 1) superquadric_orientations(c);
   for (int a = 0; a < kinds; ++a)

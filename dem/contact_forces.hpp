@@ -39,7 +39,8 @@ std::string contact_kernels_text(const Particles& p);
 /// Add the contact forces of this step to p.fx, p.fy, p.torque (which hold the external forces).
 /// The tangential spring histories in `nl` advance by one step of length dt. With threads > 1
 /// the disc-disc loop runs on OpenMP threads (lists shorter than 4096 pairs stay serial).
+/// `sq_tolerance` (rad): where a superquadric's search for its deepest point ends (Newton's step).
 ContactStats contact_forces(Particles& p, const std::vector<Segment>& walls, const PairLaws& laws, NeighborList& nl,
-                            double dt, ThreadForces& scratch, int threads = 1);
+                            double dt, ThreadForces& scratch, int threads = 1, double sq_tolerance = 1e-4);
 
 }  // namespace dem

@@ -40,6 +40,7 @@ struct Context {
   double dt;
   ThreadForces& scratch;
   int threads;
+  double sq_tolerance;  // rad: the superquadric searches' Newton step tolerance (dem.search_tolerance)
   ContactStats stats;
 };
 

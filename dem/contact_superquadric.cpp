@@ -48,7 +48,7 @@ inline double support_bound(const Shape& s, double vx, double vy) { return s.a *
 template <int Ni, int Nj>
 bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                     double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
-                    sq::SearchCounters& count) {
+                    sq::SearchCounters& count, double tol) {
   // separating axis along the line of the centres, D = x_j - x_i = d u: h_i(u) + h_j(-u) < d,
   // times d (the bounds are homogeneous): no root and no division
   const double dx = xj - xi, dy = yj - yi;
@@ -58,16 +58,16 @@ bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i
     w_i = w_j = sq::WarmStart{};  // not followed while apart
     return false;
   }
-  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count);
+  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count, tol);
 }
 
 /// Dispatch on the pair's exponent classes (a switch, inlined: no indirect call per contact).
 bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj,
                     double yj, double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
-                    sq::SearchCounters& n) {
+                    sq::SearchCounters& n, double tol) {
 #define DEM_SQ_CASE(A, B, NA, NB) \
   case 3 * (A) + (B):             \
-    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n);
+    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol);
   switch (k) {
     DEM_SQ_CASE(0, 0, 0, 0)
     DEM_SQ_CASE(0, 1, 0, 2)
@@ -78,7 +78,7 @@ bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, dou
     DEM_SQ_CASE(2, 0, 4, 0)
     DEM_SQ_CASE(2, 1, 4, 2)
     default:
-      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n);
+      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol);
   }
 #undef DEM_SQ_CASE
 }
@@ -175,7 +175,7 @@ void sq_sq(Context& c) {
     const Shape si = v.shape(a), sj = v.shape(b);
     ContactGeometry g;
     if (!sq_sq_dispatch(3 * class_index(si.n) + class_index(sj.n), si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j],
-                        cs[b], sn[b], L.start_i[k], L.start_j[k], g, count)) {
+                        cs[b], sn[b], L.start_i[k], L.start_j[k], g, count, c.sq_tolerance)) {
       L.e_s[k] = 0.0;
       continue;
     }
@@ -212,7 +212,8 @@ void sq_disc(Context& c) {
         L.start_i[k] = sq::WarmStart{};
         return false;
       }
-      return sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.start_i[k], g, &count);
+      return sq::contact_sq_disc<N>(si, p.x[i], p.y[i], cs[a], sn[a], p.x[j], p.y[j], R, L.start_i[k], g, &count,
+                                    c.sq_tolerance);
     });
     if (!closed) {
       L.e_s[k] = 0.0;

@@ -128,8 +128,9 @@ struct Settings {
   double gx = 0.0, gy = -9.81;                                          // m/s^2
   double still_water_level = std::numeric_limits<double>::quiet_NaN();  // m; NaN: no water
   double water_density = 1000.0;                                        // kg/m^3
-  double skin = 0.0;  // m, neighbour-list skin; 0: a tenth of the largest diameter
-  int threads = 1;    // OpenMP threads over contacts
+  double skin = 0.0;               // m, neighbour-list skin; 0: a tenth of the largest diameter
+  int threads = 1;                 // OpenMP threads over contacts
+  double search_tolerance = 1e-4;  // rad: superquadric contact search, Newton's step at its end
 };
 
 /// Everything a run needs, as plain data.

@@ -113,10 +113,15 @@ void declare_dem_keys(Schema& s) {
          "more than half of it.");
   s.integer("dem.threads", 1, "-", Range{1, 256, false, false},
             "OpenMP threads over the disc-disc contacts (1: serial). On 2 shared cores it did not pay (README).");
+  s.real("dem.search_tolerance", 1e-4, "rad", Range::closed(1e-9, 0.1),
+         "Superquadric contact search: the Newton step on the surface's polar angle below which the search for "
+         "the point deepest in the other stone ends (the error after it is of order its square). The study "
+         "cases/studies/sq_search_tolerance.toml supports the default (README, Studies).");
 
   s.section("dem.mound", "How the rubble mound is modelled.", false);
   s.option("dem.mound.model", "particles", {"particles", "rigid"},
-           "particles: discs (dem.particles.file); rigid: a rigid frictional foundation, fixed walls along the "
+           "particles: stones, discs or superquadrics (dem.particles.file); rigid: a rigid frictional foundation, "
+           "fixed walls along the "
            "profile below, contact law of the pair (caisson material, dem.mound.material).");
   s.real("dem.mound.base_level", 0.3, "m", Range::any(), "y of the seabed under the mound (the paper: 0.3).");
   s.real("dem.mound.crest_level", 0.4, "m", Range::any(),

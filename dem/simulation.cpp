@@ -54,7 +54,7 @@ void Simulation::broad_phase() {
 
 void Simulation::contact_phase() {
   stats_ = contact_forces(scene_.particles, scene_.walls, scene_.laws, neighbors_, scene_.settings.dt, thread_forces_,
-                          scene_.settings.threads);
+                          scene_.settings.threads, scene_.settings.search_tolerance);
   search_totals_.searches += stats_.sq_searches, search_totals_.iterations += stats_.sq_iterations;
   search_totals_.fallbacks += stats_.sq_fallbacks, search_totals_.contact_steps += stats_.contacts;
 }

@@ -278,6 +278,10 @@ inline double depth_derivatives(const Shape& si, const Shape& sj, const Frame& f
   return depth_derivatives<Ni, Nj>(si, sj, f, c, sn, g1, g2, J);
 }
 
+/// Newton's step (rad) below which a search for the deepest point ends (dem.search_tolerance's
+/// default): the error after the step is of order its square times g'''/g''.
+inline constexpr double kSearchTolerance = 1e-4;
+
 /// Search statistics (for the bench and the tests): calls, Newton iterations, fallbacks.
 struct SearchCounters {
   long calls = 0, iterations = 0, cold = 0, fallbacks = 0;
@@ -331,20 +335,18 @@ inline const Circle64& circle64() {
 /// its polar angle, and that potential. `w` holds the warm start (the last step's contact point;
 /// none: 32 samples over the whole surface pick the start). Newton's method on dg/dphi = 0 with
 /// the exact derivatives (depth_derivatives: one evaluation a step; the direction turned by the
-/// step without sincos), steps at most 0.25 rad. Converged when the step is below 1e-4 rad (taken, without evaluating
-/// again: the error after it is of order 1e-8 rad times g'''/g'', 1e-10 m on a 1 cm stone) or the predicted decrease of
-/// g is below 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined but the overlap is
-/// not). Not converged in 12 iterations, or a concave g on the way: the fallback samples 64 points and refines the best
-/// bracket by golden section.
-/// `p` returns the surface point of w in i's frame: after a last step s taken without evaluating,
-/// for N = 4 the radius from the evaluated one by its Taylor series, r + s r' + s^2 r''/2 (error
-/// below s^3 r'''/6, 2e-13 r''' for s < 1e-4 rad, 1e-14 m on a 1 cm stone: no root, no division);
-/// for N = 2 (a c, b s) exactly; for any other n by surface().
-/// first > 0: the search's first iterations were taken outside (contact_sq_sq's paired step);
-/// it goes on from w at iteration `first` (12: straight to the fallback).
+/// step without sincos), steps at most 0.25 rad. Converged when the step is below `tol` (default 1e-4 rad; taken,
+/// without evaluating again: the error after it is of order tol^2 g'''/g'', 1e-10 m on a 1 cm stone at 1e-4) or the
+/// predicted decrease of g is below 1e-14 (a flat minimum: face on face, where g ~ phi^4 and the point is ill-defined
+/// but the overlap is not). Not converged in 12 iterations, or a concave g on the way: the fallback samples 64 points
+/// and refines the best bracket by golden section. `p` returns the surface point of w in i's frame: after a last step s
+/// taken without evaluating, for N = 4 the radius from the evaluated one by its Taylor series, r + s r' + s^2 r''/2
+/// (error below s^3 r'''/6, 2e-13 r''' for s < 1e-4 rad, 1e-14 m on a 1 cm stone, 2e-8 m at tol = 1e-2: no root, no
+/// division); for N = 2 (a c, b s) exactly; for any other n by surface(). first > 0: the search's first iterations were
+/// taken outside (contact_sq_sq's paired step); it goes on from w at iteration `first` (12: straight to the fallback).
 template <int Ni, int Nj>
 double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, double p[2],
-               SearchCounters* count = nullptr, int first = 0) {
+               SearchCounters* count = nullptr, int first = 0, double tol = kSearchTolerance) {
   auto g_at = [&](double t) { return depth_at<Ni, Nj>(si, sj, f, std::cos(t), std::sin(t)); };
   const detail::Circle64& circle = detail::circle64();
   auto sample = [&](int stride) {  // the best of 64 / stride samples: its index
@@ -375,7 +377,7 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, d
     }
     detail::turn(c, sn, step);
     r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);  // N = 4: r at the new direction, to order step^3
-    if (std::abs(step) < 1e-4) {
+    if (std::abs(step) < tol) {
       w = {c, sn, r0};
       if constexpr (Ni == 2) {
         p[0] = si.a * c, p[1] = si.b * sn;
@@ -415,7 +417,7 @@ enum class Newton { kDone, kGoOn, kFallback, kNotRun };
 /// when it goes on; unchanged for the fallback).
 template <int N>
 inline Newton newton_step(const Shape& s, double c, double sn, double g0, double d1, double d2, const SurfaceJet& J,
-                          WarmStart& w, double p[2], double& g) {
+                          WarmStart& w, double p[2], double& g, double tol) {
   if (!(d2 > 0.0)) return Newton::kFallback;
   const double step = std::clamp(-d1 / d2, -0.25, 0.25);
   if (0.5 * std::abs(d1 * step) < 1e-14) {
@@ -425,7 +427,7 @@ inline Newton newton_step(const Shape& s, double c, double sn, double g0, double
   turn(c, sn, step);
   const double r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);
   w = {c, sn, r0};
-  if (!(std::abs(step) < 1e-4)) return Newton::kGoOn;
+  if (!(std::abs(step) < tol)) return Newton::kGoOn;
   if constexpr (N == 2) {
     p[0] = s.a * c, p[1] = s.b * sn;
   } else {
@@ -529,7 +531,7 @@ struct ContactGeometry {
 template <int Ni, int Nj>
 bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                    double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
-                   SearchCounters* count = nullptr) {
+                   SearchCounters* count = nullptr, double tol = kSearchTolerance) {
   const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
   const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
   double pi[2], pj[2];  // the contact points in their particles' frames
@@ -548,8 +550,8 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
       double g0[2], d1[2], d2[2];
       SurfaceJet J[2];
       detail::depth_derivatives_pair4(own, other, fr, c, sn, r0, g0, d1, d2, J);
-      st_i = detail::newton_step<4>(si, c[0], sn[0], g0[0], d1[0], d2[0], J[0], v_i, pi, g_i);
-      st_j = detail::newton_step<4>(sj, c[1], sn[1], g0[1], d1[1], d2[1], J[1], v_j, pj, g_j);
+      st_i = detail::newton_step<4>(si, c[0], sn[0], g0[0], d1[0], d2[0], J[0], v_i, pi, g_i, tol);
+      st_j = detail::newton_step<4>(sj, c[1], sn[1], g0[1], d1[1], d2[1], J[1], v_j, pj, g_j, tol);
     }
   }
 #endif
@@ -560,17 +562,17 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
     if (count) ++count->iterations, count->calls += st == detail::Newton::kDone;
     return st == detail::Newton::kDone ? -1 : st == detail::Newton::kGoOn ? 1 : 12;
   };
-  if (const int k = begun(st_i, v_i, w_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k);
+  if (const int k = begun(st_i, v_i, w_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k, tol);
   if (g_i >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
     return false;
   }
-  if (const int k = begun(st_j, v_j, w_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k);
+  if (const int k = begun(st_j, v_j, w_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k, tol);
   // Two convex shapes that overlap each have a point inside the other: a warm start that ends
   // outside followed a minimum that is no longer the deepest; search again from samples.
   if (g_j >= 0.0) {
     w_j = WarmStart{};
-    deepest<Nj, Ni>(sj, si, fji, w_j, pj, count);
+    deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, 0, tol);
   }
   double nx[2], ny[2];  // the normals of i at pi and of j at pj, in their frames
 #if defined(__SSE2__)
@@ -601,12 +603,13 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
 /// centre (deepest in its potential), its circle of curvature against the disc itself.
 template <int Ni>
 bool contact_sq_disc(const Shape& si, double xi, double yi, double ci, double s_i, double xj, double yj, double R,
-                     WarmStart& w_i, ContactGeometry& g, SearchCounters* count = nullptr) {
+                     WarmStart& w_i, ContactGeometry& g, SearchCounters* count = nullptr,
+                     double tol = kSearchTolerance) {
   const double iR = 1.0 / R;
   const Shape disc{R, R, 2.0, iR, iR};
   const Frame f = relative_frame(xi, yi, ci, s_i, xj, yj, 1.0, 0.0);
   double p[2];
-  if (deepest<Ni, 2>(si, disc, f, w_i, p, count) >= 0.0) return false;
+  if (deepest<Ni, 2>(si, disc, f, w_i, p, count, 0, tol) >= 0.0) return false;
   double nx, ny;
   g.rho_i = normal_and_radius<Ni>(si, p[0], p[1], nx, ny);
   g.rho_j = R;

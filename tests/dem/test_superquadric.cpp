@@ -20,6 +20,21 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+/// Two n = 4 stones (half-axes 5-15 mm, b/a 0.6-1, any angles), j at (xj, yj) from i at the
+/// origin, 0.9-1.2 times a_i + a_j away: a random pair of the mound's stones, touching or near.
+struct Pair4 {
+  sq::Shape A, B;
+  double ti, tj, xj, yj;
+};
+Pair4 random_n4_pair(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double a_i = 0.005 + 0.01 * U(rng), a_j = 0.005 + 0.01 * U(rng);
+  const sq::Shape A{a_i, a_i * (0.6 + 0.4 * U(rng)), 4.0}, B{a_j, a_j * (0.6 + 0.4 * U(rng)), 4.0};
+  const double ti = 2 * kPi * U(rng), tj = 2 * kPi * U(rng), dir = 2 * kPi * U(rng);
+  const double d = (0.9 + 0.3 * U(rng)) * (a_i + a_j);
+  return {A, B, ti, tj, d * std::cos(dir), d * std::sin(dir)};
+}
+
 TEST(Superquadric, AreaAndInertiaMatchReferences) {
   // REFERENCES 6.4: n = 2: A = pi a b, I_xx = pi a b^3 / 4; n = 4: cA = A/(ab) = 3.708149,
   // cI = I_xx/(a b^3) = 1.110721 (tabulated, checked by quadrature there).
@@ -243,10 +258,8 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
   std::uniform_real_distribution<double> U(0.0, 1.0);
   int compared = 0, paired_moves = 0;
   for (int trial = 0; trial < 800; ++trial) {
-    const double a_i = 0.005 + 0.01 * U(rng), a_j = 0.005 + 0.01 * U(rng);
-    const sq::Shape A{a_i, a_i * (0.6 + 0.4 * U(rng)), 4.0}, B{a_j, a_j * (0.6 + 0.4 * U(rng)), 4.0};
-    const double ti = 2 * kPi * U(rng), tj = 2 * kPi * U(rng), dir = 2 * kPi * U(rng);
-    const double d = (0.9 + 0.3 * U(rng)) * (a_i + a_j), xj = d * std::cos(dir), yj = d * std::sin(dir);
+    const auto [A, B, ti, tj, xj, yj] = random_n4_pair(rng);
+    const double a_i = A.a;
     sq::WarmStart wi, wj;
     sq::ContactGeometry g0{};
     if (!sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), wi, wj,
@@ -287,6 +300,57 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
   }
   EXPECT_GE(compared, 200);
   EXPECT_GE(paired_moves, 150);
+}
+
+TEST(Superquadric, SearchToleranceSetsWhereTheSearchEnds) {
+  // dem.search_tolerance: Newton's method converges quadratically, so a search that ends on a
+  // step below tol (the step taken) is off the deepest point by O(tol^2) rad. Over
+  // random n = 4 pairs moved from their converged contact by a step's worth (1e-3 of the size,
+  // 1e-2 rad, the warm start 10-100x further off than a real step leaves it), against the same
+  // search to 1e-9 rad: at 1e-4 (the default) the overlap within 1e-9 of itself, at 1e-2 within
+  // 0.1 % (measured 1.8e-11 and 2.4e-5); the loose tolerance takes fewer iterations (it fails if
+  // the tolerance is not used).
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double tols[] = {1e-2, 1e-3, 1e-4, 1e-9};
+  double worst[4] = {0, 0, 0, 0};
+  sq::SearchCounters count[4];
+  int compared = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const auto [A, B, ti, tj, xj, yj] = random_n4_pair(rng);
+    const double a_i = A.a;
+    sq::WarmStart wi, wj;
+    sq::ContactGeometry g0{};
+    if (!sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), wi, wj, g0,
+                                 nullptr, 1e-9))
+      continue;
+    const double dx = 1e-3 * a_i * (U(rng) - 0.5), dy = 1e-3 * a_i * (U(rng) - 0.5);
+    const double ui = ti + 1e-2 * (U(rng) - 0.5), uj = tj + 1e-2 * (U(rng) - 0.5);
+    sq::ContactGeometry g[4];
+    bool closed[4];
+    for (int k = 0; k < 4; ++k) {
+      sq::WarmStart pi = wi, pj = wj;
+      closed[k] = sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ui), std::sin(ui), B, xj + dx, yj + dy, std::cos(uj),
+                                          std::sin(uj), pi, pj, g[k], &count[k], tols[k]);
+    }
+    if (!closed[3] || !(g[3].delta > 1e-3 * a_i)) continue;  // too shallow to compare relative errors
+    ++compared;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_TRUE(closed[k]) << "trial " << trial << " tol " << tols[k];
+      worst[k] = std::max(worst[k], std::abs(g[k].delta - g[3].delta) / g[3].delta);
+    }
+  }
+  std::printf(
+      "pairs %d; overlap error against tol 1e-9 at 1e-2 / 1e-3 / 1e-4: %.3g / %.3g / %.3g; Newton "
+      "iterations a search %.3f / %.3f / %.3f / %.3f (1e-9)\n",
+      compared, worst[0], worst[1], worst[2], double(count[0].iterations) / count[0].calls,
+      double(count[1].iterations) / count[1].calls, double(count[2].iterations) / count[2].calls,
+      double(count[3].iterations) / count[3].calls);
+  EXPECT_GE(compared, 100);
+  EXPECT_LT(worst[2], 1e-9);
+  EXPECT_LT(worst[0], 1e-3);
+  EXPECT_LE(worst[2], worst[0]);
+  EXPECT_LT(count[0].iterations, count[3].iterations);
 }
 
 TEST(Superquadric, RootFromACloseGuessIsTheRoot) {
