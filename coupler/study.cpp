@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -39,11 +40,12 @@ struct MetricKind {
   const char* program;
 };
 constexpr MetricKind kMetrics[] = {
-    {"dambreak_front", true, "flume"},     // front RMS against Martin & Moyce at the best shift
-    {"volume", true, "flume"},             // largest |V - V0| / V0 of /diagnostics/volume
-    {"wave_height", false, "flume"},       // mean zero-up-crossing height at a gauge over a window
-    {"caisson_slide", false, "dem"},       // the caisson's horizontal displacement at the end
-    {"caisson_settlement", false, "dem"},  // the caisson's vertical displacement at the end (down > 0)
+    {"dambreak_front", true, "flume"},      // front RMS against Martin & Moyce at the best shift
+    {"volume", true, "flume"},              // largest |V - V0| / V0 of /diagnostics/volume
+    {"wave_height", false, "flume"},        // mean zero-up-crossing height at a gauge over a window
+    {"caisson_slide", false, "dem"},        // the caisson's horizontal displacement at the end
+    {"caisson_settlement", false, "dem"},   // the caisson's vertical displacement at the end (down > 0)
+    {"caisson_force_range", false, "dem"},  // max - min of the caisson's vertical force over a window
 };
 
 const MetricKind& metric_kind(const std::string& name) {
@@ -104,6 +106,10 @@ const cosim::Schema& study_schema() {
     s.text("study.case", std::nullopt, "The case file, relative to the study file.");
     s.option("study.program", "flume", {"flume", "dem", "coupler"},
              "The executable that runs the case: `PROGRAM run CASE --out RUN/...`.");
+    s.boolean("study.pack", false,
+              "dem: each run first packs its mound with its own overrides (`dem pack CASE --out RUN/mound.h5`) and "
+              "starts from it (dem.particles.file), so that a swept key of the stones (their springs, their shapes) "
+              "holds from the deposit on; the wall time is the pack's and the run's.");
     s.text("study.set", "",
            "Overrides of every run, KEY=VALUE separated by spaces, as --set takes them (e.g. \"run.end_time=1\").");
     s.text("study.quick_set", "", "Overrides added with --quick (e.g. a shorter run), as study.set.");
@@ -125,15 +131,18 @@ const cosim::Schema& study_schema() {
     s.option("study.metric.kind", "dambreak_front", kinds,
              "dambreak_front: front RMS against Martin & Moyce at the best shift (an error); volume: largest "
              "|V - V0| / V0 (an error); wave_height: mean zero-up-crossing height at a gauge (m); caisson_slide, "
-             "caisson_settlement: the caisson's displacement at the end (m).");
+             "caisson_settlement: the caisson's displacement at the end (m); caisson_force_range: max - min of its "
+             "vertical non-contact force over a window (N; a coupled run's limit cycle).");
     s.integer("study.metric.gauge", 0, "-", Range::non_negative(), "wave_height: the gauge's index in /probes/x.");
     s.reals("study.metric.window", std::nullopt, "s", Range::non_negative(),
-            "wave_height: the time window [t0, t1] of the waves averaged.")
+            "wave_height, caisson_force_range: the time window [t0, t1] (default: the record's second half).")
         .optional();
     s.section("study.reference", "What the quantity is compared with.", false);
-    s.option("study.reference.kind", "finest", {"data", "value", "finest", "none"},
+    s.option("study.reference.kind", "finest", {"data", "value", "finest", "mean", "none"},
              "data: a measured series (study.reference.file), the metric's quantity is the error; value: a theory "
-             "value; finest: the sweep's last run; none: the quantity is an error itself.");
+             "value; finest: the sweep's last run; mean: the mean of the sweep's runs (an ensemble, e.g. of "
+             "dem.pack.seed: each run's deviation from it, the table's caption its mean, spread and range); none: the "
+             "quantity is an error itself.");
     s.text("study.reference.file", std::nullopt, "data: the data file, relative to the study file.").optional();
     s.real("study.reference.value", std::nullopt, "-", Range::any(), "value: the theory value of the quantity.")
         .optional();
@@ -154,6 +163,8 @@ Study load_study(const std::string& file, const std::vector<std::string>& overri
   s.case_file = fs::weakly_canonical(c.path_of("study.case")).string();
   if (!fs::is_regular_file(s.case_file)) c.fail("study.case", "no such file: " + s.case_file);
   s.program = c.text("study.program");
+  s.pack = c.flag("study.pack");
+  if (s.pack && s.program != "dem") c.fail("study.pack", "packs a DEM mound: needs study.program = \"dem\"");
   s.metric = c.text("study.metric.kind");
 
   // The metric and its reference must fit together.
@@ -164,13 +175,14 @@ Study load_study(const std::string& file, const std::vector<std::string>& overri
   const std::string ref = c.text("study.reference.kind");
   if (m.is_error && ref != "data" && ref != "none")
     c.fail("study.reference.kind", fmt::format("metric {} is an error itself; allowed data or none", s.metric));
-  if (!m.is_error && ref != "value" && ref != "finest")
-    c.fail("study.reference.kind", fmt::format("metric {} is a quantity; allowed value or finest", s.metric));
+  if (!m.is_error && ref != "value" && ref != "finest" && ref != "mean")
+    c.fail("study.reference.kind", fmt::format("metric {} is a quantity; allowed value, finest or mean", s.metric));
   if (s.metric == "dambreak_front" && ref != "data")
     c.fail("study.reference.kind", "dambreak_front compares with measured fronts; allowed data");
   s.reference = ref == "data"    ? Reference::Data
                 : ref == "none"  ? Reference::None
                 : ref == "value" ? Reference::Value
+                : ref == "mean"  ? Reference::Mean
                                  : Reference::Finest;
   if (s.reference == Reference::Data) {
     if (!c.has("study.reference.file")) c.fail("study.reference", "kind data needs study.reference.file");
@@ -187,9 +199,10 @@ Study load_study(const std::string& file, const std::vector<std::string>& overri
   }
   if (s.reference == Reference::Finest) s.reference_text = "the finest run (the last of the sweep)";
   if (s.reference == Reference::None) s.reference_text = "none (the quantity is an error)";
+  if (s.reference == Reference::Mean) s.reference_text = "the mean of the sweep's finished runs";
   if (!c.text("study.reference.source").empty()) s.reference_text += ", " + c.text("study.reference.source");
-  if (s.metric == "wave_height") {
-    s.metric_args = {"--gauge", std::to_string(c.integer("study.metric.gauge"))};
+  if (s.metric == "wave_height") s.metric_args = {"--gauge", std::to_string(c.integer("study.metric.gauge"))};
+  if (s.metric == "wave_height" || s.metric == "caisson_force_range") {
     if (c.has("study.metric.window")) {
       const auto& w = c.reals("study.metric.window");
       if (w.size() != 2 || !(w[1] > w[0])) c.fail("study.metric.window", "expected [t0, t1] with t1 > t0");
@@ -311,8 +324,30 @@ std::vector<bool> pareto_front(const std::vector<double>& wall, const std::vecto
   return front;
 }
 
+/// Mean, standard deviation (n - 1), least and largest of the finished runs' quantities; n.
+struct Spread {
+  double mean = std::numeric_limits<double>::quiet_NaN(), sd = 0, lo = 0, hi = 0;
+  int n = 0;
+};
+Spread spread(const std::vector<Outcome>& out) {
+  Spread r;
+  double sum = 0, sum2 = 0;
+  for (const auto& o : out)
+    if (o.status == "ok" && std::isfinite(o.quantity)) {
+      r.lo = r.n ? std::min(r.lo, o.quantity) : o.quantity, r.hi = r.n ? std::max(r.hi, o.quantity) : o.quantity;
+      sum += o.quantity, ++r.n;
+    }
+  if (r.n == 0) return r;
+  r.mean = sum / r.n;
+  for (const auto& o : out)
+    if (o.status == "ok" && std::isfinite(o.quantity)) sum2 += (o.quantity - r.mean) * (o.quantity - r.mean);
+  r.sd = r.n > 1 ? std::sqrt(sum2 / (r.n - 1)) : 0.0;
+  return r;
+}
+
 void score(const Study& s, std::vector<Outcome>& out) {
   const std::size_t ref = out.size() - 1;  // Finest: the last job
+  const Spread ensemble = spread(out);     // Mean
   for (std::size_t i = 0; i < out.size(); ++i) {
     Outcome& o = out[i];
     o.has_error = false;
@@ -330,6 +365,10 @@ void score(const Study& s, std::vector<Outcome>& out) {
           continue;
         o.error = std::abs(o.quantity - out[ref].quantity) / std::abs(out[ref].quantity);
         break;
+      case Reference::Mean:
+        if (ensemble.n < 2 || ensemble.mean == 0) continue;
+        o.error = std::abs(o.quantity - ensemble.mean) / std::abs(ensemble.mean);
+        break;
     }
     o.has_error = std::isfinite(o.error);
   }
@@ -337,7 +376,8 @@ void score(const Study& s, std::vector<Outcome>& out) {
   std::vector<bool> has;
   for (const auto& o : out) wall.push_back(o.wall_seconds), error.push_back(o.error), has.push_back(o.has_error);
   const auto front = pareto_front(wall, error, has);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i].pareto = front[i];
+  // an ensemble's runs are realisations, not settings to choose from: no front
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].pareto = s.reference != Reference::Mean && front[i];
 }
 
 namespace {
@@ -351,6 +391,14 @@ std::string job_script(const Study& s, const Job& j, const std::string& bin, con
   for (const auto& o : j.overrides) set += " --set " + shell_quote(o);
   std::string metric;
   for (const auto& a : s.metric_args) metric += " " + shell_quote(a);
+  // with a pack: the pack, then the run from it, timed together (a failed pack skips the run)
+  std::string solve = fmt::format("{} run {} --out {} --quiet{} > log.txt 2>&1", shell_quote(bin + "/" + s.program),
+                                  shell_quote(s.case_file), out, set);
+  if (s.pack)
+    solve = fmt::format(
+        "{0} pack {1} --out mound.h5 --quiet{2} > log.txt 2>&1 && {0} run {1} --out {3} --quiet{2} --set "
+        "\"dem.particles.file=$PWD/mound.h5\" >> log.txt 2>&1",
+        shell_quote(bin + "/" + s.program), shell_quote(s.case_file), set, out);
   return fmt::format(
       "#!/bin/bash\n"
       "# Study {}, run {}: one job (its case, overrides and folder). It leaves done.toml when the\n"
@@ -358,11 +406,10 @@ std::string job_script(const Study& s, const Job& j, const std::string& bin, con
       "cd \"$(dirname \"$0\")\" || exit 1\n"
       "rm -f done.toml\n"
       "TIMEFORMAT='%R %U %S'  # wall, user and system seconds of the solver\n"
-      "{{ time {} run {} --out {} --quiet{} > log.txt 2>&1; }} 2> time.txt\n"
+      "{{ time {}; }} 2> time.txt\n"
       "rc=$?\n"
       "exec /usr/bin/python3 {} {} . --exit $rc --time time.txt{} > metric.txt 2>&1\n",
-      s.file_stem, j.name, shell_quote(bin + "/" + s.program), shell_quote(s.case_file), out, set,
-      shell_quote(tools + "/study_metric.py"), s.metric, metric);
+      s.file_stem, j.name, solve, shell_quote(tools + "/study_metric.py"), s.metric, metric);
 }
 
 std::string slurp(const fs::path& p) {
@@ -446,7 +493,13 @@ void write_tables(const Study& s, const std::vector<Outcome>& out, const fs::pat
                        : (s.reference == Reference::Finest && i + 1 == out.size() ? "reference" : ""))
        << " | " << (o.pareto ? "yes" : "") << " |\n";
   }
-  md << "\nReference: " << s.reference_text << ". Made by `coupler study " << s.file << (quick ? " --quick" : "")
+  md << "\nReference: " << s.reference_text;
+  if (s.reference == Reference::Mean) {
+    const Spread e = spread(out);
+    md << fmt::format(" ({} runs): {} {:.6g}, standard deviation {:.3g} ({:.3g} of the mean), range {:.6g} to {:.6g}",
+                      e.n, s.metric, e.mean, e.sd, e.mean != 0 ? e.sd / std::abs(e.mean) : 0.0, e.lo, e.hi);
+  }
+  md << ". Made by `coupler study " << s.file << (quick ? " --quick" : "")
      << "`; wall seconds of the whole solver process (start-up and output included).\n";
 }
 
@@ -517,9 +570,11 @@ int run_study(const cosim::RunOptions& o, bool quick, int jobs) {
   for (const auto& j : s.jobs) outcomes.push_back(read_outcome(dir / j.name));
   score(s, outcomes);
   write_tables(s, outcomes, dir, quick);
-  const std::string plot = fmt::format("/usr/bin/python3 {} {} --title {} --out {}",
-                                       shell_quote(tools + "/study_plot.py"), shell_quote((dir / "study.csv").string()),
-                                       shell_quote(s.title), shell_quote((dir / "study.png").string()));
+  const std::string plot =
+      fmt::format("/usr/bin/python3 {} {} --title {} --out {}{}", shell_quote(tools + "/study_plot.py"),
+                  shell_quote((dir / "study.csv").string()), shell_quote(s.title),
+                  shell_quote((dir / "study.png").string()),
+                  s.reference == Reference::Mean ? " --ensemble " + shell_quote(s.metric) : std::string());
   if (std::system(plot.c_str()) != 0) log("the picture failed: " + plot);
   std::size_t pending_left = 0;
   for (const auto& out : outcomes) pending_left += out.status == "pending";

@@ -35,12 +35,14 @@ enum class Reference {
   None,    // the quantity is an error already (volume change)
   Value,   // |q - value| / |value|: a theory or an analytic value
   Finest,  // |q - q_ref| / |q_ref|, q_ref the last run of the sweep (its finest setting)
+  Mean,    // |q - q_mean| / |q_mean| over the sweep's finished runs: an ensemble (seeds) and its scatter
 };
 
 struct Study {
   std::string file, file_stem, name, title, doc;  // name: the stem, "-quick" with --quick
   std::string case_file;                          // absolute
   std::string program;                            // flume, dem, coupler
+  bool pack = false;                              // dem: each run packs its mound first (dem pack)
   std::string metric;                             // a kind of tools/study_metric.py
   std::vector<std::string> metric_args;
   Reference reference = Reference::None;

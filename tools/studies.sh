@@ -21,7 +21,8 @@ while (($#)); do
   shift
 done
 if ((${#files[@]} == 0)); then
-  files=(dambreak_refine dambreak_cfl regular_waves_refine dem_dt contact_stiffness coupling_window)
+  files=(dambreak_refine dambreak_cfl regular_waves_refine dem_dt contact_stiffness packed_seeds
+         packed_stiffness sq_search_tolerance coupling_window coupling_cycle)
   files=("${files[@]/#/cases/studies/}")
   files=("${files[@]/%/.toml}")
 fi

@@ -13,6 +13,11 @@ wrote of it (wall, user and system seconds). Kinds (the quantity written as `qua
                       /probes/eta in the window --window (default: the second half of the record)
   caisson_slide       the caisson's horizontal displacement x(end) - x(0) (m), dem.h5 /caisson/position
   caisson_settlement  its downward displacement y(0) - y(end) (m)
+  caisson_force_range the range max - min of the caisson's vertical non-contact force (N, dem.h5
+                      /caisson/force: the flume's pressure force in a coupled run) in the window
+                      --window (default: the second half of the record): what an end value does
+                      not see, a coupled run's limit cycle (a bouncing caisson's force swings by
+                      kN where a settled one's stays within its waves' or the flume's noise)
 A run that exited 1 or 2 (failed, refused) gets quantity nan and its solver's last error line as
 `message`; a run stopped by a signal (RC > 128) gets no done.toml, so the study runs it again.
 """
@@ -73,12 +78,24 @@ def caisson(run, component):
     return float(p[-1, component] - p[0, component])
 
 
+def caisson_force_range(run, a):
+    with h5py.File(os.path.join(run, 'dem.h5'), 'r') as f:
+        t = f['/caisson/time'][:]
+        fy = f['/caisson/force'][:, 1]
+    t0, t1 = a.window if a.window else (t[-1] / 2, t[-1])
+    keep = (t >= t0) & (t <= t1)
+    if np.count_nonzero(keep) < 2:
+        raise ValueError('fewer than 2 samples of /caisson/force in %g-%g s' % (t0, t1))
+    return float(fy[keep].max() - fy[keep].min())
+
+
 KINDS = {
     'dambreak_front': dambreak_front,
     'volume': volume,
     'wave_height': wave_height,
     'caisson_slide': lambda run, a: caisson(run, 0),
     'caisson_settlement': lambda run, a: -caisson(run, 1),
+    'caisson_force_range': caisson_force_range,
 }
 
 

@@ -39,6 +39,11 @@ cosim_add_test(NAME test_study SOURCES test_study.cpp LIBS coupler_study LABELS 
 target_include_directories(test_study PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 target_compile_definitions(test_study PRIVATE DEM_LAYOUT_CHECK="${DEM_LAYOUT_CHECK}")
 add_dependencies(test_study coupler flume)
+# The caisson metrics of tools/study_metric.py on a dem.h5 with known answers (a limit cycle that
+# starts half-way: caisson_force_range).
+add_test(NAME test_study_metric COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_study_metric.py
+         ${CMAKE_CURRENT_BINARY_DIR}/study_metric)
+set_tests_properties(test_study_metric PROPERTIES LABELS unit TIMEOUT 60)
 
 # The start-up estimate of the caisson's horizontal added mass (REFERENCES.md 4.2) on the shipped cases.
 cosim_add_test(NAME test_coupler_added_mass SOURCES test_added_mass.cpp LIBS coupler_core LABELS unit TIMEOUT 60)

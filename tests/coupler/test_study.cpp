@@ -80,6 +80,23 @@ TEST(Pareto, MarksTheNonDominatedPoints) {
   EXPECT_EQ(f, (std::vector<bool>{true, true, true, false, false, true}));  // D is dominated by B
 }
 
+// An ensemble (reference kind mean): each finished run's deviation from the mean of the finished
+// runs, no Pareto front (realisations are not settings), a failed run outside the mean.
+TEST(Score, AnEnsembleIsScoredAgainstItsMean) {
+  using coupler::study::Outcome;
+  coupler::study::Study s;
+  s.reference = coupler::study::Reference::Mean;
+  std::vector<Outcome> out(4);
+  const double q[] = {0.1, 0.2, 0.3, 99.0};
+  for (int i = 0; i < 4; ++i) out[i].status = i < 3 ? "ok" : "failed", out[i].quantity = q[i], out[i].wall_seconds = i;
+  coupler::study::score(s, out);
+  EXPECT_NEAR(out[0].error, 0.5, 1e-12);  // |0.1 - 0.2| / 0.2
+  EXPECT_NEAR(out[1].error, 0.0, 1e-12);
+  EXPECT_NEAR(out[2].error, 0.5, 1e-12);
+  EXPECT_FALSE(out[3].has_error);
+  for (const auto& o : out) EXPECT_FALSE(o.pareto);
+}
+
 struct Sweep : ::testing::Test {
   static void SetUpTestSuite() {
     const Result r = sh(study(write_study("cfl", kCflSweep), "cfl"));
@@ -231,6 +248,8 @@ TEST(Study, BadStudyFilesAreRefusedWithFileLineAndRange) {
       {"[[study.sweep]]\nkey = \"flume.boundary.left\"\nwords = \"no-slip sticky\"\n", "", "\"sticky\" is not one of"},
       {"[[study.sweep]]\nkey = \"flume.time.cfl\"\nvalues = [0.1]\n", "combine = \"product \"\n",
        "study.combine = \"product \": not one of product, zip"},
+      {"[[study.sweep]]\nkey = \"flume.time.cfl\"\nvalues = [0.1]\n", "pack = true\n",
+       "study.pack = true: packs a DEM mound: needs study.program = \"dem\""},
   };
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const std::string file = write_study("bad" + std::to_string(i), bad[i].sweep, bad[i].more);
