@@ -18,8 +18,15 @@ WaveSource::WaveSource(const Grid& g, const Apertures& ap, const Config& cfg) : 
   level_ = bed + w.depth;
   // Cells below the trough only: a source cell the trough uncovers would take its share out of the
   // air (the VOF's dilation term moves the cell's own phase) and put it in as water under the
-  // crest, a net gain. The flux of the cells above (to the still level) goes to those below in
-  // the proportion of the linear profile, cosh(k z), so the source's total is the wave's.
+  // crest, a net gain. What the cells below must then put in is set by the progressive mode, not
+  // by the total flux: a line source q(z) drives the waves running away through its projection
+  // on the mode's profile cosh(k z) (the eigenfunctions cosh(k z), cos(k_n z) of the linear
+  // problem are orthogonal over the depth; the rest goes into the evanescent modes by the
+  // source), so a wave of the theory's height needs
+  //   s = int_0^h cosh^2(k z) dz / sum_j cosh^2(k z_j) dz_j
+  // times the theory's velocity in each cell. Scaling the total flux instead (sinh(k h) /
+  // sinh(k top)) left 0.94 of the wave with the cells stopping H below the still level in the
+  // verification case (kh 0.96): its -8.2 %.
   const double cut = level_ - w.height, k = theory_->wavenumber();
   for (int j = 0; j < g.ny; ++j) {
     const int c = g.c(i, j);
@@ -29,8 +36,9 @@ WaveSource::WaveSource(const Grid& g, const Apertures& ap, const Config& cfg) : 
     dz_.push_back(ap.Vc[std::size_t(c)] * g.dy[std::size_t(j)]);
   }
   if (cells_.empty()) throw std::invalid_argument("flume.wave.source_x: no open cell below the trough there");
-  const double top = cells_.empty() ? 0 : z_.back() + 0.5 * dz_.back();
-  scale_ = std::sinh(k * w.depth) / std::sinh(k * top);  // int_0^h cosh(k z) dz / int_0^top cosh(k z) dz
+  double projected = 0;
+  for (std::size_t m = 0; m < z_.size(); ++m) projected += std::cosh(k * z_[m]) * std::cosh(k * z_[m]) * dz_[m];
+  scale_ = (0.5 * w.depth + std::sinh(2 * k * w.depth) / (4 * k)) / projected;
   ramp_ = w.ramp_periods * theory_->period();
   u_.resize(z_.size());
   w_.resize(z_.size());
@@ -60,7 +68,8 @@ void WaveSource::add(double t, std::vector<int>& cells, std::vector<double>& rat
 std::string WaveSource::describe() const {
   return fmt::format(
       "internal wave source at x = {:g} m: {} cells from the bed to H below the still level y = {:g} m (their flux "
-      "scaled by {:.4f} for the water above), {} H {:g} m T {:g} s, L {:.4g} m; ramp {:.3g} s; the mean flux taken "
+      "scaled by {:.4f} onto the progressive mode), {} H {:g} m T {:g} s, L {:.4g} m; ramp {:.3g} s; the mean flux "
+      "taken "
       "out: {:.3g} m/s",
       x_, cells_.size(), level_, scale_, theory_->name(), theory_->height(), theory_->period(), theory_->wavelength(),
       ramp_, mean_);
