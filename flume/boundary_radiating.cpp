@@ -1,7 +1,11 @@
 // A radiating side (the right one, x = x_end): waves leave through it instead of reflecting. The
 // side is a velocity boundary driven by the surface in its last column, as an absorbing piston
-// (Schaffer & Klopman 2000; flume/waves/absorption.hpp), with the shallow-water gain, the
-// Sommerfeld condition u = sqrt(g / h) eta of a long wave (hydrostatic below the surface):
+// (Schaffer & Klopman 2000; flume/waves/absorption.hpp), hydrostatic below the surface. Its gain:
+// with a [flume.wave] period, the `tuned` filter K / (1 + a tau s), exact absorption of a linear
+// wave of that period with the gauge at the paddle (the evanescent modes included); without one
+// the shallow-water gain, the Sommerfeld condition u = sqrt(g / h) eta of a long wave, which at
+// kh = 0.96 lets sqrt(g h) = 1.98 m/s against the wave's 1.74 m/s out (measured Kr 6.6 %; tuned
+// 4.1 %; the broadband filter 9.1 %):
 //
 //   U(t) = (G * eta_R)(t),   eta_R = eta - mean(eta),   on the faces below the surface,
 //   u = U h / (h + eta)      so that the volume flux out is U h: linear in eta, no net mass
@@ -15,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "boundary.hpp"
 #include "cosim/errors.hpp"
@@ -37,7 +42,14 @@ class Radiating final : public Boundary {
     a.depth = depth_;
     a.gravity = std::abs(cfg.gravity[1]);
     a.gauge_at_paddle = true;
-    a.kind = waves::AbsorberKind::shallow_water;  // measured: Kr 6.5 % at kh 0.96 (the broadband filter: 9.1 %)
+    if (cfg.right_absorber_tuned && cfg.has_wave && cfg.wave.period > 0) {  // an irregular sea: its peak period
+      a.kind = waves::AbsorberKind::tuned;
+      a.design_period = cfg.wave.period;
+      tuned_ = fmt::format("tuned to T = {:g} s", cfg.wave.period);
+    } else {
+      a.kind = waves::AbsorberKind::shallow_water;
+      tuned_ = "the shallow-water gain sqrt(g / h)";
+    }
     absorber_.emplace(a);
     gauge_x_ = g.xc.back();
     // the low-pass of the mean: ten periods of the flume's wave, or of a kh = 1 wave without one
@@ -68,13 +80,13 @@ class Radiating final : public Boundary {
     eta_ = s[3], mean_ = s[4], U_ = s[5];
   }
   std::string describe() const override {
-    return fmt::format(
-        "right: radiating (a broadband absorbing boundary) at depth {:.4g} m, the mean level over {:.3g} s", depth_,
-        mean_time_);
+    return fmt::format("right: radiating (an absorbing boundary, {}) at depth {:.4g} m, the mean level over {:.3g} s",
+                       tuned_, depth_, mean_time_);
   }
 
  private:
   std::optional<waves::ActiveAbsorber> absorber_;
+  std::string tuned_;  // what the gain is matched to, for the start-up line
   double level_ = 0, depth_ = 0, gauge_x_ = 0, mean_time_ = 0;
   double eta_ = 0, mean_ = 0, U_ = 0;
 };

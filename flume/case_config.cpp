@@ -154,6 +154,7 @@ Config config_from_case(const cosim::Case& c) {
   cfg.gravity = {0.0, -c.real("flume.gravity")};
   cfg.boundary = {boundary_kind(c.text("flume.boundary.left")), boundary_kind(c.text("flume.boundary.right")),
                   boundary_kind(c.text("flume.boundary.bottom")), boundary_kind(c.text("flume.boundary.top"))};
+  cfg.right_absorber_tuned = c.text("flume.boundary.right_absorber") == "tuned";
   if (c.has("flume.initial")) {
     cfg.water_init.has_level = true;
     cfg.water_init.level = c.real("flume.initial.level");

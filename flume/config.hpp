@@ -132,7 +132,8 @@ struct Config {
   std::array<double, 2> gravity{0.0, -9.81};  // m/s^2
   std::array<BoundaryKind, 4> boundary{BoundaryKind::NoSlip, BoundaryKind::NoSlip, BoundaryKind::NoSlip,
                                        BoundaryKind::NoSlip};
-  bool has_wave = false;  // a generating side: its wave
+  bool right_absorber_tuned = true;  // a radiating right side: its gain tuned to the wave's period
+  bool has_wave = false;             // a generating side: its wave
   WaveMakerSpec wave;
   std::vector<DampingZone> damping;
   InitialWater water_init;

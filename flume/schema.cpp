@@ -56,6 +56,10 @@ void declare_flume_keys(Schema& s) {
       "Right side (x max): a no-slip or free-slip wall (waves are absorbed by a [[flume.damping]] zone before it), or "
       "radiating: waves leave through it (an absorbing velocity from the surface in its last column; needs an open "
       "top).");
+  s.option("flume.boundary.right_absorber", "tuned", {"tuned", "shallow-water"},
+           "radiating: the absorbing velocity's gain. tuned: matched to a linear wave of [flume.wave]'s period "
+           "(exact there; Kr 4.1 % on the Stokes II regular waves at kh 0.96), the shallow-water gain without a "
+           "[flume.wave]; shallow-water: sqrt(g/h), a long wave's (Kr 6.6 % there).");
   s.option("flume.boundary.bottom", "no-slip", {"no-slip", "free-slip"},
            "Bottom (y min): a no-slip or free-slip wall.");
   s.option("flume.boundary.top", "open", {"open", "no-slip", "free-slip"},

@@ -139,6 +139,10 @@ set_tests_properties(flume_bench_porous PROPERTIES LABELS bench TIMEOUT 1800)
 add_test(NAME flume_wave_source COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_wave_source.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wave_source)
 set_tests_properties(flume_wave_source PROPERTIES LABELS quick TIMEOUT 300)
+# The radiating right side in place of the damping zone: reflection, incident height, no drift.
+add_test(NAME flume_radiating COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_radiating.sh ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/radiating)
+set_tests_properties(flume_radiating PROPERTIES LABELS quick TIMEOUT 300)
 # A scene without porous cells builds no porous model: the start-up line of what was constructed
 # and the peak memory, with and without a porous crest.
 add_test(NAME flume_lean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_lean.py ${CMAKE_BINARY_DIR}/bin

@@ -1,0 +1,51 @@
+#!/bin/sh
+# The radiating right side end to end: the peers' tank (cases/verification/regular_waves.toml,
+# Stokes II H 0.08 m, T 1.5 s, kh 0.96) with the side in place of the damping zone (the case's
+# [[flume.damping]] table left out of a copy). Its absorber is tuned to the wave's period
+# (flume/boundary_radiating.cpp). Checks: reflection (Mansard & Funke over 14-20 s at the
+# gauges 3.01, 3.27, 3.71 m) below 5 % (measured 4.1 %; 6.6 % with the shallow-water gain
+# sqrt(g/h) it had); the incident height within 2 % of 0.08 m (-0.5 %); no drift of the water:
+# the mean over each period of the water let in through the sides the same over the last five
+# periods (12.5-20 s) to 1e-3 m^2 (0.1 mm of level over the 9 m tank; measured 3.6e-4: after the front has
+# passed, about 0.005 m^2 left once, it stays). The end value alone swings +-0.03 m^2 with the
+# wave's phase (it made a "2.4 mm rise in 20 s" of an earlier measurement).
+# usage: test_radiating.sh BIN_DIR SOURCE_DIR WORK_DIR
+set -e
+bin=$1 src=$2 work=$3
+mkdir -p "$work"
+/usr/bin/python3 - "$src/cases/verification/regular_waves.toml" "$work/radiating.toml" <<'PY'
+import sys
+lines, out, skip = open(sys.argv[1]).read().split('\n'), [], False
+for l in lines:
+    if l.startswith('['):
+        skip = l.strip() == '[[flume.damping]]'
+    if not skip:
+        out.append(l.replace('right = "free-slip"', 'right = "radiating"'))
+open(sys.argv[2], 'w').write('\n'.join(out))
+PY
+grep -q 'right = "radiating"' "$work/radiating.toml"
+"$bin/flume" run "$work/radiating.toml" --out "$work/flume.h5" --quiet
+/usr/bin/python3 - "$work/flume.h5" "$src/tools" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[2])
+import h5py
+import numpy as np
+from waves_analysis import reflection
+f = h5py.File(sys.argv[1], "r")
+t, eta, x = f["/probes/time"][:], f["/probes/eta"][:], f["/probes/x"][:]
+r = reflection(t, eta[:, 1:4], x[1:4], 1.5, 0.4, window=(14.0, 20.0))
+dt = f["/diagnostics/time"][:]
+step = f["/diagnostics/dt"][:]
+let_in = np.cumsum(f["/diagnostics/inflow"][:])
+T = 1.5
+means = []
+for k in range(int(dt[-1] / T)):
+    m = (dt >= k * T) & (dt < (k + 1) * T)
+    means.append(np.average(let_in[m], weights=step[m]))
+late = means[-5:]
+drift = max(late) - min(late)
+print(f"Hi {r.Hi:.5f} m ({100 * (r.Hi / 0.08 - 1):+.2f} %), Kr {r.Kr:.4f}; per-period mean of the water let in "
+      f"over the last five periods {min(late):.5f} .. {max(late):.5f} m^2 (spread {drift:.2e})")
+ok = r.Kr < 0.05 and abs(r.Hi / 0.08 - 1) < 0.02 and drift < 1e-3
+sys.exit(0 if ok else 1)
+PY
