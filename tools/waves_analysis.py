@@ -176,3 +176,9 @@ def reflection(t, eta, x, period, depth, window=None, band=None, g=G, per_period
                   method='Goda & Suzuki (1976), two gauges' if len(x) == 2 else
                   f'Mansard & Funke (1980), least squares over {len(x)} gauges',
                   f=f, Zi=Zi, Zr=Zr, t=tu, eta=eu)
+
+
+def probe_reflection(f, gauges, period, depth, window=None):
+    """reflection() of the gauges `gauges` (a slice or index list of /probes/x) of an open flume.h5."""
+    t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
+    return reflection(t, eta[:, gauges], x[gauges], period, depth, window=window)

@@ -30,10 +30,9 @@ import sys
 sys.path.insert(0, sys.argv[2])
 import h5py
 import numpy as np
-from waves_analysis import reflection
+from waves_analysis import probe_reflection
 f = h5py.File(sys.argv[1], "r")
-t, eta, x = f["/probes/time"][:], f["/probes/eta"][:], f["/probes/x"][:]
-r = reflection(t, eta[:, 1:4], x[1:4], 1.5, 0.4, window=(14.0, 20.0))
+r = probe_reflection(f, slice(1, 4), 1.5, 0.4, window=(14.0, 20.0))
 dt = f["/diagnostics/time"][:]
 step = f["/diagnostics/dt"][:]
 let_in = np.cumsum(f["/diagnostics/inflow"][:])
