@@ -14,11 +14,13 @@
 // side once per phase (a loop over the side's faces inside), never per cell.
 #pragma once
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "config.hpp"
+#include "flume/waves/absorption.hpp"
 #include "grid.hpp"
 
 namespace flume {
@@ -93,7 +95,10 @@ std::unique_ptr<Boundary> make_open(SideFaces f);                          // bo
 std::unique_ptr<Boundary> make_wavemaker(SideFaces f, const Config& cfg);  // boundary_wavemaker.cpp
 /// The wave theory of a [flume.wave] table (boundary_wavemaker.cpp; the internal source uses it too).
 std::unique_ptr<waves::WaveTheory> make_wave_theory(const WaveMakerSpec& w, double g);
-std::unique_ptr<Boundary> make_piston(SideFaces f, const Config& cfg);     // boundary_piston.cpp
+std::unique_ptr<Boundary> make_piston(SideFaces f, const Config& cfg);  // boundary_piston.cpp
+/// The active absorber of a wave maker (flume.wave.absorption of `w`, the gauge in its first
+/// column): none for "none" (boundary_wavemaker.cpp; the piston uses it too).
+std::optional<waves::ActiveAbsorber> make_paddle_absorber(const WaveMakerSpec& w, double g);
 std::unique_ptr<Boundary> make_radiating(SideFaces f, const Config& cfg);  // boundary_radiating.cpp
 
 const char* side_name(Side s);

@@ -169,15 +169,7 @@ class WaveMaker final : public Boundary {
       const double k = theory_->wavenumber(), H = spec_.height, h = spec_.depth;
       set_down_ = -k * H * H / (8 * std::sinh(2 * k * h));
     }
-    if (spec_.absorption != "none") {
-      waves::AbsorberSpec a;
-      a.depth = spec_.depth;
-      a.gravity = g;
-      a.gauge_at_paddle = true;
-      a.kind =
-          spec_.absorption == "shallow-water" ? waves::AbsorberKind::shallow_water : waves::AbsorberKind::broadband;
-      absorber_.emplace(a);
-    }
+    absorber_ = make_paddle_absorber(spec_, g);
   }
 
   std::string_view kind() const override { return "generating"; }
@@ -395,6 +387,16 @@ class WaveMaker final : public Boundary {
 };
 
 }  // namespace
+
+std::optional<waves::ActiveAbsorber> make_paddle_absorber(const WaveMakerSpec& w, double g) {
+  if (w.absorption == "none") return std::nullopt;
+  waves::AbsorberSpec a;
+  a.depth = w.depth;
+  a.gravity = g;
+  a.gauge_at_paddle = true;
+  a.kind = w.absorption == "shallow-water" ? waves::AbsorberKind::shallow_water : waves::AbsorberKind::broadband;
+  return waves::ActiveAbsorber(a);
+}
 
 std::unique_ptr<waves::WaveTheory> make_wave_theory(const WaveMakerSpec& w, double g) { return make_theory(w, g); }
 

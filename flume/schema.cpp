@@ -108,7 +108,7 @@ void declare_flume_keys(Schema& s) {
          "line allowed (relative to the case file); it repeats after its length N dt. Its mean level is dropped.")
       .optional();
   s.option("flume.wave.absorption", "broadband", {"broadband", "shallow-water", "none"},
-           "Active absorption at a generating side: the surface in its first column against the target drives a "
+           "Active absorption at a generating side or a piston: the surface in its first column against the target drives a "
            "velocity correction, so that reflected waves leave. broadband: a filter fitted over kh 0.5-2 (reflection "
            "<= 4.6 %); shallow-water: sqrt(g/h) (6.6 % at kh = 1); none.");
   s.real("flume.wave.source_x", std::nullopt, "m", Range::any(),

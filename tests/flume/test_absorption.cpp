@@ -9,11 +9,17 @@
 // too (above 1.1 H): the absorber is what makes the difference. The surface at the first gauge stays
 // bounded: the largest |eta| below 1.5 H (a standing wave's antinode reaches H plus its second
 // harmonic; measured 0.099 m = 1.24 H, and 0.169 m = 2.1 H without absorption).
+// The piston the same way (flume.boundary.left = "piston", H 0.02 m: H/h 0.05, a first-order
+// paddle's limit), its target the progressive wave of Biesel's height in phase with the paddle's
+// velocity and the evanescent modes' elevation at the paddle (flume/boundary_piston.cpp): the
+// right-going height within 3 % of H (measured -1.3 %); without absorption +41 % (the test: above
+// 1.2 H).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "gauge_record.hpp"
 
@@ -23,9 +29,10 @@ using namespace flume;
 
 constexpr double kH = 0.08, kT = 1.5, kDepth = 0.4;
 
-std::pair<double, double> run(const std::string& absorption, double& eta_max) {
+std::pair<double, double> run(const std::string& absorption, double& eta_max, std::vector<std::string> more = {}) {
   const std::string file = "cases/verification/wave_absorption.toml";
-  Flume fl(test::case_config(file, {"flume.wave.absorption=" + absorption}));
+  more.push_back("flume.wave.absorption=" + absorption);
+  Flume fl(test::case_config(file, more));
   const test::GaugeRecord r = test::record_gauges(fl, 20.0, test::probe_positions(file), kDepth, 0.5, [] {});
   eta_max = 0;
   for (double e : r.eta[0]) eta_max = std::max(eta_max, std::abs(e));
@@ -44,6 +51,20 @@ TEST(Absorption, GeneratorLetsTheWallsWavesOut) {
   std::printf("no absorption:        right-going H %.5f m (%+.2f %%), left-going %.5f m, max |eta| at 1.01 m %.4f m\n",
               Hi0, 100 * (Hi0 / kH - 1), Hr0, eta_none);
   EXPECT_GT(Hi0, 1.1 * kH);  // the tank resonates without it
+}
+
+TEST(Absorption, PistonLetsTheWallsWavesOut) {
+  constexpr double H = 0.02;
+  const std::vector<std::string> piston = {"flume.boundary.left=piston", "flume.wave.height=0.02"};
+  double eta_max = 0;
+  const auto [Hi, Hr] = run("broadband", eta_max, piston);
+  std::printf("piston, broadband absorption: right-going H %.5f m (%+.2f %%), left-going %.5f m\n", Hi,
+              100 * (Hi / H - 1), Hr);
+  EXPECT_NEAR(Hi, H, 0.03 * H);
+  const auto [Hi0, Hr0] = run("none", eta_max, piston);
+  std::printf("piston, no absorption:        right-going H %.5f m (%+.2f %%), left-going %.5f m\n", Hi0,
+              100 * (Hi0 / H - 1), Hr0);
+  EXPECT_GT(Hi0, 1.2 * H);
 }
 
 }  // namespace
