@@ -326,7 +326,8 @@ std::vector<bool> pareto_front(const std::vector<double>& wall, const std::vecto
 
 /// Mean, standard deviation (n - 1), least and largest of the finished runs' quantities; n.
 struct Spread {
-  double mean = std::numeric_limits<double>::quiet_NaN(), sd = 0, lo = 0, hi = 0;
+  double mean = std::numeric_limits<double>::quiet_NaN(), sd = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
   int n = 0;
 };
 Spread spread(const std::vector<Outcome>& out) {
@@ -334,7 +335,7 @@ Spread spread(const std::vector<Outcome>& out) {
   double sum = 0, sum2 = 0;
   for (const auto& o : out)
     if (o.status == "ok" && std::isfinite(o.quantity)) {
-      r.lo = r.n ? std::min(r.lo, o.quantity) : o.quantity, r.hi = r.n ? std::max(r.hi, o.quantity) : o.quantity;
+      r.lo = std::min(r.lo, o.quantity), r.hi = std::max(r.hi, o.quantity);
       sum += o.quantity, ++r.n;
     }
   if (r.n == 0) return r;
@@ -570,11 +571,10 @@ int run_study(const cosim::RunOptions& o, bool quick, int jobs) {
   for (const auto& j : s.jobs) outcomes.push_back(read_outcome(dir / j.name));
   score(s, outcomes);
   write_tables(s, outcomes, dir, quick);
-  const std::string plot =
-      fmt::format("/usr/bin/python3 {} {} --title {} --out {}{}", shell_quote(tools + "/study_plot.py"),
-                  shell_quote((dir / "study.csv").string()), shell_quote(s.title),
-                  shell_quote((dir / "study.png").string()),
-                  s.reference == Reference::Mean ? " --ensemble " + shell_quote(s.metric) : std::string());
+  const std::string plot = fmt::format(
+      "/usr/bin/python3 {} {} --title {} --out {}{}", shell_quote(tools + "/study_plot.py"),
+      shell_quote((dir / "study.csv").string()), shell_quote(s.title), shell_quote((dir / "study.png").string()),
+      s.reference == Reference::Mean ? " --ensemble " + shell_quote(s.metric) : std::string());
   if (std::system(plot.c_str()) != 0) log("the picture failed: " + plot);
   std::size_t pending_left = 0;
   for (const auto& out : outcomes) pending_left += out.status == "pending";

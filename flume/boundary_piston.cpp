@@ -42,7 +42,9 @@ class Piston final : public Boundary {
     const double g = std::abs(cfg.gravity[1]);
     omega_ = 2 * M_PI / spec_.period;
     kh_ = waves::wavenumber(omega_, spec_.depth, g) * spec_.depth;
-    stroke_ = spec_.stroke > 0 ? spec_.stroke : spec_.height / waves::piston_height_to_stroke(kh_);
+    const double transfer = waves::piston_height_to_stroke(kh_);  // Biesel's H / S
+    stroke_ = spec_.stroke > 0 ? spec_.stroke : spec_.height / transfer;
+    height_ = stroke_ * transfer;
     ramp_ = spec_.ramp_periods * spec_.period;
     absorber_ = make_paddle_absorber(spec_, g);
     if (absorber_) {
@@ -68,8 +70,7 @@ class Piston final : public Boundary {
       // the surface at the start of the step against what the paddle's motion makes there then
       double r0 = 1;
       if (ramp_ > 0 && t < ramp_) r0 = 0.5 * (1 - std::cos(M_PI * t / ramp_));
-      const double H = stroke_ * waves::piston_height_to_stroke(kh_);
-      const double target = r0 * (0.5 * H * std::cos(omega_ * t - k_ * (gauge_x_ - faces_.g->xf.front())) -
+      const double target = r0 * (0.5 * height_ * std::cos(omega_ * t - k_ * (gauge_x_ - faces_.g->xf.front())) -
                                   chi_ * X0 * omega_ * omega_ * std::sin(omega_ * t));
       const double measured = surface_elevation(fl, gauge_x_, level_);
       mean_error_ += std::min(1.0, dt / (10 * spec_.period)) * (measured - target - mean_error_);
@@ -98,15 +99,14 @@ class Piston final : public Boundary {
     return fmt::format(
         "left: piston, stroke {:.4g} m, T {:.4g} s, depth {:.4g} m: kh {:.3f}, Biesel H/S {:.4f}, "
         "far-field H {:.4g} m (H/h {:.3f}); ramp {:.3g} s; active absorption {}",
-        stroke_, spec_.period, spec_.depth, kh_, waves::piston_height_to_stroke(kh_),
-        stroke_ * waves::piston_height_to_stroke(kh_), stroke_ * waves::piston_height_to_stroke(kh_) / spec_.depth,
-        ramp_, absorber_ ? spec_.absorption : std::string("none"));
+        stroke_, spec_.period, spec_.depth, kh_, height_ / stroke_, height_, height_ / spec_.depth, ramp_,
+        absorber_ ? spec_.absorption : std::string("none"));
   }
 
  private:
   WaveMakerSpec spec_;
-  double omega_ = 0, kh_ = 0, stroke_ = 0, ramp_ = 0, U_ = 0;
-  std::optional<waves::ActiveAbsorber> absorber_;  // active absorption (flume.wave.absorption)
+  double omega_ = 0, kh_ = 0, stroke_ = 0, height_ = 0, ramp_ = 0, U_ = 0;  // height_: Biesel's far-field H
+  std::optional<waves::ActiveAbsorber> absorber_;                           // active absorption (flume.wave.absorption)
   double level_ = 0, gauge_x_ = 0, k_ = 0, chi_ = 0, mean_error_ = 0, correction_ = 0;
 };
 
