@@ -4,8 +4,10 @@
 // with a [flume.wave] period, the `tuned` filter K / (1 + a tau s), exact absorption of a linear
 // wave of that period with the gauge at the paddle (the evanescent modes included); without one
 // the shallow-water gain, the Sommerfeld condition u = sqrt(g / h) eta of a long wave, which at
-// kh = 0.96 lets sqrt(g h) = 1.98 m/s against the wave's 1.74 m/s out (measured Kr 6.6 %; tuned
-// 4.1 %; the broadband filter 9.1 %):
+// kh = 0.96 lets sqrt(g h) = 1.98 m/s against the wave's 1.74 m/s out (measured Kr 6.5 %, as the
+// linear theory of that absorber says; tuned 0.7 %). eta is the surface at the end of the step,
+// where the velocity acts (SurfaceAhead, boundary.hpp; read at the step's start, the lag of a step
+// reflected 4.1 % tuned at kh 0.96 and 7.9 % at kh 2, now 0.7 and 1.3 %):
 //
 //   U(t) = (G * eta_R)(t),   eta_R = eta - mean(eta),   on the faces below the surface,
 //   u = U h / (h + eta)      so that the volume flux out is U h: linear in eta, no net mass
@@ -60,7 +62,8 @@ class Radiating final : public Boundary {
   std::string_view kind() const override { return "radiating"; }
   bool has_net_flux() const override { return true; }
   void begin_step(const Flume& fl, double, double dt) override {
-    eta_ = surface_elevation(fl, gauge_x_, level_);
+    // the surface at the end of the step, where the velocity set now acts (SurfaceAhead)
+    eta_ = ahead_.next(surface_elevation(fl, gauge_x_, level_), dt);
     mean_ += std::min(1.0, dt / mean_time_) * (eta_ - mean_);
     // the absorber's convention is a paddle on the left: mirrored, +G eta_R moves out along +x
     U_ = -absorber_->correct(dt, eta_ - mean_, 0.0);
@@ -73,11 +76,12 @@ class Radiating final : public Boundary {
   }
   std::vector<double> state() const override {
     const auto f = absorber_->filter_state();
-    return {f[0], f[1], f[2], eta_, mean_, U_};
+    return {f[0], f[1], f[2], eta_, mean_, U_, ahead_.last, ahead_.dt_last};
   }
   void set_state(std::span<const double> s) override {
     absorber_->set_filter_state({s[0], s[1], s[2]});
     eta_ = s[3], mean_ = s[4], U_ = s[5];
+    if (s.size() > 7) ahead_ = {s[6], s[7]};  // (a checkpoint before 2026-12-18: none)
   }
   std::string describe() const override {
     return fmt::format("right: radiating (an absorbing boundary, {}) at depth {:.4g} m, the mean level over {:.3g} s",
@@ -89,6 +93,7 @@ class Radiating final : public Boundary {
   std::string tuned_;  // what the gain is matched to, for the start-up line
   double level_ = 0, depth_ = 0, gauge_x_ = 0, mean_time_ = 0;
   double eta_ = 0, mean_ = 0, U_ = 0;
+  SurfaceAhead ahead_;  // the surface at the end of the step
 };
 
 }  // namespace

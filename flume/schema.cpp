@@ -58,8 +58,9 @@ void declare_flume_keys(Schema& s) {
       "top).");
   s.option("flume.boundary.right_absorber", "tuned", {"tuned", "shallow-water"},
            "radiating: the absorbing velocity's gain. tuned: matched to a linear wave of [flume.wave]'s period "
-           "(exact there; Kr 4.1 % on the Stokes II regular waves at kh 0.96), the shallow-water gain without a "
-           "[flume.wave]; shallow-water: sqrt(g/h), a long wave's (Kr 6.6 % there).");
+           "(exact there; Kr 0.7 % on the Stokes II regular waves at kh 0.96, 1.3 % on linear waves at kh 2), the "
+           "shallow-water gain without a [flume.wave]; shallow-water: sqrt(g/h), a long wave's (6.5 % at kh 0.96, "
+           "17 % at kh 2, as its linear theory says).");
   s.option("flume.boundary.bottom", "no-slip", {"no-slip", "free-slip"},
            "Bottom (y min): a no-slip or free-slip wall.");
   s.option("flume.boundary.top", "open", {"open", "no-slip", "free-slip"},
@@ -107,10 +108,11 @@ void declare_flume_keys(Schema& s) {
          "series: a text file of samples `t,eta` (s, m), one a line, equally spaced, '#' comments and one header "
          "line allowed (relative to the case file); it repeats after its length N dt. Its mean level is dropped.")
       .optional();
-  s.option("flume.wave.absorption", "broadband", {"broadband", "shallow-water", "none"},
-           "Active absorption at a generating side or a piston: the surface in its first column against the target drives a "
-           "velocity correction, so that reflected waves leave. broadband: a filter fitted over kh 0.5-2 (reflection "
-           "<= 4.6 %); shallow-water: sqrt(g/h) (6.6 % at kh = 1); none.");
+  s.option(
+      "flume.wave.absorption", "broadband", {"broadband", "shallow-water", "none"},
+      "Active absorption at a generating side or a piston: the surface in its first column against the target drives a "
+      "velocity correction, so that reflected waves leave. broadband: a filter fitted over kh 0.5-2 (reflection "
+      "<= 4.6 %); shallow-water: sqrt(g/h) (6.6 % at kh = 1); none.");
   s.real("flume.wave.source_x", std::nullopt, "m", Range::any(),
          "Make the wave with an internal source line at this x (CADMAS-SURF's way: the cells from the bed to the "
          "still level put in and take out twice the theory's flux) instead of a generating side; the left side is "
