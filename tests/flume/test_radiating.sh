@@ -13,8 +13,8 @@
 # measurement).
 # With periods after the directories (verification): linear waves (airy, H 0.02 m) of each period
 # over 45 s, the split over 35-45 s: Kr below 2 % and the incident height within 3 % (measured at
-# T 2.639 / 1.089 / 0.914 s, kh 0.5 / 1.5 / 2.0: Kr 0.30 / 0.96 / 1.29 %, incident -0.5 / -1.3 /
-# -2.1 %; at the step's start 1.77 / 5.72 / 7.85 %). The linear theory of the tuned absorber with
+# T 2.639 / 1.089 / 0.914 s, kh 0.5 / 1.5 / 2.0: Kr 0.30 / 0.96 / 1.31 %, incident -0.4 / -0.5 /
+# -1.2 %; at the step's start 1.77 / 5.72 / 7.85 %). The linear theory of the tuned absorber with
 # its gauge at the paddle is exact at its period: what is left is the flume's.
 # usage: test_radiating.sh BIN_DIR SOURCE_DIR WORK_DIR [PERIOD ...]
 set -e

@@ -146,10 +146,51 @@ def test_cli():
         check(r.returncode == 2 and 'cannot separate' in r.stderr, f'singular spacing: exit {r.returncode}')
 
 
+def test_kh_cli():
+    # reflection_kh.py: two synthetic records of known Kr (0.05 at T 2 s, 0.2 at T 1 s; the
+    # period read from the case text each file holds), kh from dispersion; a file without a period
+    # is refused.
+    import h5py
+    h = 0.4
+    tool = os.path.join(TOOLS, 'reflection_kh.py')
+    with tempfile.TemporaryDirectory() as d:
+        paths = []
+        for T, kr in ((2.0, 0.05), (1.0, 0.2)):
+            L = wa.wavelength(T, h)
+            x = [30.0, 30.0 + 0.1 * L, 30.0 + 0.25 * L]
+            t, eta = record(x, 0.02, 0.02 * kr, 0.4, T, h, noise=0.0002)
+            path = os.path.join(d, f'T{T}.h5')
+            with h5py.File(path, 'w') as f:
+                f['/probes/x'] = np.array(x)
+                f['/probes/time'] = t
+                f['/probes/eta'] = eta
+                f.attrs['case'] = f'[flume.wave]\nperiod = {T}\n'
+            paths.append(path)
+        png = os.path.join(d, 'kh.png')
+        r = subprocess.run([sys.executable, tool, '--depth', str(h), '--gauges', '0', '1', '2', '--window', '4', '40',
+                            '--series', 'synthetic', *paths, '--theory', 'given', '0.5:1,1:2', '--out', png],
+                           capture_output=True, text=True)
+        print(r.stdout + r.stderr)
+        rows = {float(m.group(1)): float(m.group(2))
+                for m in re.finditer(r'\| synthetic \| \S+ \| \S+ \| ([0-9.]+) \| \S+ \| ([0-9.]+) \|', r.stdout)}
+        kh2 = wa.wavenumber(2 * math.pi / 2.0, h) * h
+        kh1 = wa.wavenumber(2 * math.pi / 1.0, h) * h
+        got2 = next((v for k, v in rows.items() if abs(k - kh2) < 1e-3), float('nan'))
+        got1 = next((v for k, v in rows.items() if abs(k - kh1) < 1e-3), float('nan'))
+        check(r.returncode == 0 and abs(got2 - 5.0) < 0.1 and abs(got1 - 20.0) < 0.2 and os.path.getsize(png) > 1000,
+              f'reflection_kh.py: Kr {got2} % at kh {kh2:.3f} (5), {got1} % at kh {kh1:.3f} (20), PNG')
+        with h5py.File(paths[0], 'a') as f:
+            f.attrs['case'] = '[run]\nend_time = 1.0\n'
+        r = subprocess.run([sys.executable, tool, '--depth', str(h), '--gauges', '0', '1', '2', '--series', 'x',
+                            paths[0]], capture_output=True, text=True)
+        check(r.returncode == 2 and 'no flume.wave.period' in r.stderr, f'no period: {r.stderr.strip()}')
+
+
 test_dispersion()
 test_recovery()
 test_singular()
 test_cli()
+test_kh_cli()
 if failures:
     print(f'{len(failures)} failed')
     sys.exit(1)
