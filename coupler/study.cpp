@@ -107,9 +107,10 @@ const cosim::Schema& study_schema() {
     s.option("study.program", "flume", {"flume", "dem", "coupler"},
              "The executable that runs the case: `PROGRAM run CASE --out RUN/...`.");
     s.boolean("study.pack", false,
-              "dem: each run first packs its mound with its own overrides (`dem pack CASE --out RUN/mound.h5`) and "
-              "starts from it (dem.particles.file), so that a swept key of the stones (their springs, their shapes) "
-              "holds from the deposit on; the wall time is the pack's and the run's.");
+              "dem or coupler: each run first packs its mound with its own overrides (`dem pack CASE --out "
+              "RUN/mound.h5`) and starts from it (dem.particles.file), so that a swept key of the stones (their "
+              "springs, their shapes, the pack's seed) holds from the deposit on; the wall time is the pack's and the "
+              "run's.");
     s.text("study.set", "",
            "Overrides of every run, KEY=VALUE separated by spaces, as --set takes them (e.g. \"run.end_time=1\").");
     s.text("study.quick_set", "", "Overrides added with --quick (e.g. a shorter run), as study.set.");
@@ -164,7 +165,8 @@ Study load_study(const std::string& file, const std::vector<std::string>& overri
   if (!fs::is_regular_file(s.case_file)) c.fail("study.case", "no such file: " + s.case_file);
   s.program = c.text("study.program");
   s.pack = c.flag("study.pack");
-  if (s.pack && s.program != "dem") c.fail("study.pack", "packs a DEM mound: needs study.program = \"dem\"");
+  if (s.pack && s.program == "flume")
+    c.fail("study.pack", "packs a DEM mound: needs study.program = \"dem\" or \"coupler\"");
   s.metric = c.text("study.metric.kind");
 
   // The metric and its reference must fit together.
@@ -397,9 +399,9 @@ std::string job_script(const Study& s, const Job& j, const std::string& bin, con
                                   shell_quote(s.case_file), out, set);
   if (s.pack)
     solve = fmt::format(
-        "{0} pack {1} --out mound.h5 --quiet{2} > log.txt 2>&1 && {0} run {1} --out {3} --quiet{2} --set "
+        "{0} pack {1} --out mound.h5 --quiet{2} > log.txt 2>&1 && {4} run {1} --out {3} --quiet{2} --set "
         "\"dem.particles.file=$PWD/mound.h5\" >> log.txt 2>&1",
-        shell_quote(bin + "/" + s.program), shell_quote(s.case_file), set, out);
+        shell_quote(bin + "/dem"), shell_quote(s.case_file), set, out, shell_quote(bin + "/" + s.program));
   return fmt::format(
       "#!/bin/bash\n"
       "# Study {}, run {}: one job (its case, overrides and folder). It leaves done.toml when the\n"

@@ -249,7 +249,7 @@ TEST(Study, BadStudyFilesAreRefusedWithFileLineAndRange) {
       {"[[study.sweep]]\nkey = \"flume.time.cfl\"\nvalues = [0.1]\n", "combine = \"product \"\n",
        "study.combine = \"product \": not one of product, zip"},
       {"[[study.sweep]]\nkey = \"flume.time.cfl\"\nvalues = [0.1]\n", "pack = true\n",
-       "study.pack = true: packs a DEM mound: needs study.program = \"dem\""},
+       "study.pack = true: packs a DEM mound: needs study.program = \"dem\" or \"coupler\""},
   };
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const std::string file = write_study("bad" + std::to_string(i), bad[i].sweep, bad[i].more);
