@@ -8,6 +8,7 @@
 #include "cosim/case.hpp"
 #include "cosim/columns.hpp"
 #include "flume.hpp"
+#include "flume/waves/dispersion.hpp"
 #include "flume/waves/time_series.hpp"
 #include "run.hpp"
 
@@ -385,7 +386,20 @@ Config config_from_case(const cosim::Case& c) {
   }
   for (std::size_t k = 0; k < c.count("flume.damping"); ++k) {
     const cosim::Case d = c.item("flume.damping", k);
-    const DampingZone z{d.real("x0"), d.real("x1"), d.real("strength")};
+    const bool by_x0 = d.has("x0"), by_length = d.has("wavelengths");
+    if (by_x0 == by_length) d.fail("x1", "a damping zone needs its start: x0 or wavelengths, one of them");
+    const double x1 = d.real("x1");
+    double x0 = by_x0 ? d.real("x0") : 0.0;
+    if (by_length) {
+      if (!cfg.has_wave || !(cfg.wave.period > 0))
+        d.fail("wavelengths", "a length in wavelengths needs the period of a [flume.wave] table");
+      const double h = cfg.water_init.level - bed_height(cfg, x1);
+      if (!(h > 0)) d.fail("wavelengths", fmt::format("no water at x1 = {:g} m to take a wavelength at", x1));
+      const double L = 2 * M_PI / waves::wavenumber(2 * M_PI / cfg.wave.period, h, std::abs(cfg.gravity[1]));
+      const double n = d.real("wavelengths"), mid = 0.5 * (ex.lo + ex.hi);
+      x0 = x1 > mid ? x1 - n * L : x1 + n * L;
+    }
+    const DampingZone z{x0, x1, d.real("strength")};
     if (z.x1 == z.x0) d.fail("x1", "a damping zone needs x1 != x0 (x1 < x0: a zone rising towards the left)");
     if (!ex.holds(z.x0) || !ex.holds(z.x1)) d.fail("x1", "the zone reaches beyond the domain, " + ex.text());
     cfg.damping.push_back(z);

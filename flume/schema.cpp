@@ -128,7 +128,13 @@ void declare_flume_keys(Schema& s) {
                 "A damping zone: the velocity relaxes to rest at the rate S ((x - x0) / (x1 - x0))^2 between x0 and x1 "
                 "(x1 < x0: a zone on the left, strongest at x1), so waves die out before the end wall instead of "
                 "reflecting.");
-  s.real("flume.damping[].x0", std::nullopt, "m", Range::any(), "Start of the zone (no damping there).");
+  s.real("flume.damping[].x0", std::nullopt, "m", Range::any(),
+         "Start of the zone (no damping there); or give `wavelengths` instead.")
+      .optional();
+  s.real("flume.damping[].wavelengths", std::nullopt, "-", Range::positive(),
+         "The zone's length in wavelengths of [flume.wave]'s period (linear dispersion at the depth at x1), instead "
+         "of x0: x0 = x1 - n L for a zone in the right half of the domain, x1 + n L in the left half.")
+      .optional();
   s.real("flume.damping[].x1", std::nullopt, "m", Range::any(), "End of the zone (full damping).");
   s.real("flume.damping[].strength", 10.0, "1/s", Range::positive(),
          "S, the relaxation rate at x1; the step is limited to 1 / S.");

@@ -89,12 +89,7 @@ def main():
         ax.set_xlabel('kh')
         ax.set_ylabel('Kr (%)')
         ax.set_ylim(bottom=0)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        ax.set_title('Reflection against kh', fontsize=10)
-        fig.tight_layout()
-        fig.savefig(a.out, dpi=120)
-        print(f'wrote {a.out}')
+        wa.finish_figure(fig, ax, 'Reflection against kh', a.out)
 
 
 if __name__ == '__main__':

@@ -182,3 +182,13 @@ def probe_reflection(f, gauges, period, depth, window=None):
     """reflection() of the gauges `gauges` (a slice or index list of /probes/x) of an open flume.h5."""
     t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
     return reflection(t, eta[:, gauges], x[gauges], period, depth, window=window)
+
+
+def finish_figure(fig, ax, title, out, legend_loc='best'):
+    """The tools' figures of one axis: grid, legend, title, saved at 120 dpi to out (and said)."""
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc=legend_loc)
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    print(f'wrote {out}')

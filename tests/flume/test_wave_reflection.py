@@ -186,11 +186,48 @@ def test_kh_cli():
         check(r.returncode == 2 and 'no flume.wave.period' in r.stderr, f'no period: {r.stderr.strip()}')
 
 
+def test_biesel_cli():
+    # piston_biesel.py: a synthetic piston record whose incident height is Biesel's for its stroke
+    # (H/S = 4 sinh^2 kh / (sinh 2kh + 2kh), REFERENCES.md 2.2) times 1.02, with a 3 % reflected
+    # wave, gauges 1.6-3.2 m: the tool finds +2 % within 0.1 %; a record that ends before the
+    # window is refused.
+    import h5py
+    h, S, T = 0.4, 0.02, 1.4544
+    k = wa.wavenumber(2 * math.pi / T, h)
+    kh = k * h
+    bies = 4 * math.sinh(kh) ** 2 / (math.sinh(2 * kh) + 2 * kh)
+    a_i = 0.5 * S * bies * 1.02
+    x = [1.6 + 0.2 * p for p in range(9)]
+    tool = os.path.join(TOOLS, 'piston_biesel.py')
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, 'piston.h5')
+        t, eta = record(x, a_i, 0.03 * a_i, 1.1, T, h, noise=0.0001, t_end=16.0)
+        with h5py.File(path, 'w') as f:
+            f['/probes/x'] = np.array(x)
+            f['/probes/time'] = t
+            f['/probes/eta'] = eta
+            f.attrs['case'] = f'[flume.wave]\nstroke = {S}\nperiod = {T}\ndepth = {h}\n'
+        png = os.path.join(d, 'b.png')
+        r = subprocess.run([sys.executable, tool, path, '--out', png], capture_output=True, text=True)
+        print(r.stdout + r.stderr)
+        m = re.search(r'\| 1\.00 \| ([0-9.]+) \| ([0-9.]+) \| ([+-][0-9.]+) %', r.stdout)
+        err = float(m.group(3)) if m else float('nan')
+        check(r.returncode == 0 and abs(err - 2.0) < 0.1 and os.path.getsize(png) > 1000,
+              f'piston_biesel.py: {err:+.2f} % against Biesel (+2 % given), PNG')
+        with h5py.File(path, 'a') as f:
+            del f['/probes/time'], f['/probes/eta']
+            f['/probes/time'] = t[t < 8.0]
+            f['/probes/eta'] = eta[t < 8.0]
+        r = subprocess.run([sys.executable, tool, path], capture_output=True, text=True)
+        check(r.returncode == 2 and 'before the window' in r.stderr, f'short record: {r.stderr.strip()}')
+
+
 test_dispersion()
 test_recovery()
 test_singular()
 test_cli()
 test_kh_cli()
+test_biesel_cli()
 if failures:
     print(f'{len(failures)} failed')
     sys.exit(1)
