@@ -394,13 +394,14 @@ std::string job_script(const Study& s, const Job& j, const std::string& bin, con
   for (const auto& o : j.overrides) set += " --set " + shell_quote(o);
   std::string metric;
   for (const auto& a : s.metric_args) metric += " " + shell_quote(a);
-  // with a pack: the pack, then the run from it, timed together (a failed pack skips the run)
+  // with a pack: the pack, then the run from it, timed together as one group (a failed pack skips
+  // the run; `time a && b` would time a alone)
   std::string solve = fmt::format("{} run {} --out {} --quiet{} > log.txt 2>&1", shell_quote(bin + "/" + s.program),
                                   shell_quote(s.case_file), out, set);
   if (s.pack)
     solve = fmt::format(
-        "{0} pack {1} --out mound.h5 --quiet{2} > log.txt 2>&1 && {4} run {1} --out {3} --quiet{2} --set "
-        "\"dem.particles.file=$PWD/mound.h5\" >> log.txt 2>&1",
+        "{{ {0} pack {1} --out mound.h5 --quiet{2} > log.txt 2>&1 && {4} run {1} --out {3} --quiet{2} --set "
+        "\"dem.particles.file=$PWD/mound.h5\" >> log.txt 2>&1; }}",
         shell_quote(bin + "/dem"), shell_quote(s.case_file), set, out, shell_quote(bin + "/" + s.program));
   return fmt::format(
       "#!/bin/bash\n"

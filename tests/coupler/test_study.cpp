@@ -2,7 +2,9 @@
 // study.csv, the metric against Martin & Moyce, the Pareto marking, the skip of finished runs on a
 // rerun (and the rerun of an interrupted one), a refused run in the table, bad study files.
 #include <gtest/gtest.h>
+
 #include <sys/stat.h>
+#include <chrono>
 
 #include <cmath>
 #include <filesystem>
@@ -202,6 +204,31 @@ TEST(Study, RefusedRunIsARowWithItsMessage) {
   ss << md.rdbuf();
   EXPECT_NE(ss.str().find("refused: "), std::string::npos) << ss.str();
   EXPECT_NE(ss.str().find("flume.time.dt"), std::string::npos) << ss.str();
+}
+
+// study.pack: a run packs its mound, then runs from it, and its wall time is both. The small
+// mound of tests/dem/pack_small.toml packs in about 1 s and its run of 3 s takes about 2 s: the
+// recorded wall time must cover the span from the pack's file to the run's (it was the pack's
+// alone while the job timed `pack && run` as `time pack`). The metric fails here (no caisson):
+// the timing is what is checked.
+TEST(Study, APackedRunIsTimedWithItsPack) {
+  fs::create_directories(kStudyDir);
+  const std::string file = kStudyDir + "/packed.toml";
+  std::ofstream(file) << "[study]\ncase = \"" << kSrc << "/tests/dem/pack_small.toml\"\nprogram = \"dem\"\n"
+                      << "pack = true\nset = \"run.end_time=3\"\n[[study.sweep]]\nkey = \"dem.pack.seed\"\n"
+                      << "values = [1]\n[study.metric]\nkind = \"caisson_slide\"\n[study.reference]\nkind = \"mean\"\n";
+  fs::remove_all(kOut + "/packed");
+  sh(study(file, "packed"));
+  const fs::path run = fs::path(kOut) / "packed" / "seed-1";
+  ASSERT_TRUE(fs::exists(run / "mound.h5") && fs::exists(run / "dem.h5")) << run;
+  std::ifstream t(run / "time.txt");
+  double wall = 0;
+  t >> wall;
+  const auto span =
+      std::chrono::duration<double>(fs::last_write_time(run / "dem.h5") - fs::last_write_time(run / "mound.h5"))
+          .count();
+  EXPECT_GT(span, 0.2) << "the run should take a while after its pack";
+  EXPECT_GE(wall, span - 0.05) << "the wall time " << wall << " s misses the run after the pack (" << span << " s)";
 }
 
 // Every shipped study (cases/studies/) loads, full and quick: its keys, its swept values against
