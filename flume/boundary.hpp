@@ -34,9 +34,9 @@ class Flume;
 /// of this step and the last. A velocity that a side sets before the step is the side's at the
 /// step's end (the projection's u^{n+1}); an absorber that answers the surface read at the start
 /// lags a step behind it, and that lag reflects as a phase error does: the radiating side
-/// reflected 7.9 % at kh 2 with the lag, 1.3 % without it. (The wave makers' absorbers measured
-/// worse with it, the piston at kh 1.5 +9.2 % against +3.1 % in the right-going height: they
-/// read the surface at the step's start. README, wave generation and absorption.)
+/// reflected 7.9 % at kh 2 with the lag, 1.3 % without it; the wave makers' broadband absorbers
+/// up to 8.4 % over kh 0.5-2 with it, at most 5.0 % without (their linear theory: 4.6 %; README,
+/// wave generation and absorption).
 struct SurfaceAhead {
   double last = 0, dt_last = 0;  // the last reading (m) and the step (s) after it; 0: none yet
   double next(double now, double dt) {

@@ -184,6 +184,38 @@ def probe_reflection(f, gauges, period, depth, window=None):
     return reflection(t, eta[:, gauges], x[gauges], period, depth, window=window)
 
 
+def transient_split(t, eta, x, depth, t1, dt=0.01, taper=2.0, g=G):
+    """Right- and left-going complex spectra of a transient record (a packet that passes and is
+    gone by t1): eta (nt, ng) at gauges x from t = 0 to t1 resampled at dt, the last `taper`
+    seconds tapered by a half cosine, each bin split with its own wavenumber (split(); the bins
+    the gauges cannot separate are NaN). Returns (f, Zi, Zr)."""
+    x = np.asarray(x, dtype=float)
+    tu = np.arange(0.0, t1, dt)
+    eu = np.column_stack([np.interp(tu, t, np.asarray(eta)[:, p]) for p in range(len(x))])
+    w = np.ones(len(tu))
+    m = int(round(taper / dt))
+    if m > 0:
+        w[-m:] = 0.5 * (1 + np.cos(np.linspace(0, math.pi, m)))
+    spec = np.fft.rfft(eu * w[:, None], axis=0)
+    f = np.fft.rfftfreq(len(tu), dt)
+    Zi = np.full(len(f), np.nan, dtype=complex)
+    Zr = np.full(len(f), np.nan, dtype=complex)
+    for b in range(1, len(f)):
+        k = wavenumber(2 * math.pi * f[b], depth, g)
+        if separation(k, x) >= SEPARATION_MIN:
+            Zi[b], Zr[b] = split(spec[b], k, x)
+    return f, Zi, Zr
+
+
+def energy_ratio(f, Zi, Zr, f0, half_width):
+    """sqrt(sum |Zi|^2 / sum |Zr|^2) over the separable bins within half_width (Hz) of f0: the
+    reflection of what passed left-going and came back right-going, at f0."""
+    sel = (np.abs(f - f0) <= half_width) & np.isfinite(Zi) & np.isfinite(Zr)
+    if not sel.any():
+        raise ValueError(f'no separable bin within {half_width:g} Hz of {f0:g} Hz')
+    return float(math.sqrt(np.sum(np.abs(Zi[sel]) ** 2) / np.sum(np.abs(Zr[sel]) ** 2)))
+
+
 def finish_figure(fig, ax, title, out, legend_loc='best'):
     """The tools' figures of one axis: grid, legend, title, saved at 120 dpi to out (and said)."""
     ax.grid(alpha=0.3)

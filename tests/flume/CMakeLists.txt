@@ -143,6 +143,10 @@ set_tests_properties(flume_wave_source PROPERTIES LABELS quick TIMEOUT 300)
 add_test(NAME flume_radiating COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_radiating.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/radiating)
 set_tests_properties(flume_radiating PROPERTIES LABELS quick TIMEOUT 300)
+# The wave makers' absorption, measured with a released hump (three 40 s runs, about 1.5 min).
+add_test(NAME flume_paddle_reflection COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_paddle_reflection.sh
+         ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paddle_reflection)
+set_tests_properties(flume_paddle_reflection PROPERTIES LABELS quick TIMEOUT 600)
 # The same over kh 0.5 / 1.5 / 2.0 with linear waves (45 s each, about 1.5 min).
 add_test(NAME flume_radiating_kh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_radiating.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/radiating_kh 2.6394553 1.0888545 0.9137253)
