@@ -21,16 +21,7 @@ set -e
 bin=$1 src=$2 work=$3
 shift 3
 mkdir -p "$work"
-/usr/bin/python3 - "$src/cases/verification/regular_waves.toml" "$work/radiating.toml" <<'PY'
-import sys
-lines, out, skip = open(sys.argv[1]).read().split('\n'), [], False
-for l in lines:
-    if l.startswith('['):
-        skip = l.strip() == '[[flume.damping]]'
-    if not skip:
-        out.append(l.replace('right = "free-slip"', 'right = "radiating"'))
-open(sys.argv[2], 'w').write('\n'.join(out))
-PY
+/usr/bin/python3 "$src/tests/flume/radiating_tank.py" "$src/cases/verification/regular_waves.toml" "$work/radiating.toml"
 grep -q 'right = "radiating"' "$work/radiating.toml"
 if [ $# -gt 0 ]; then
   status=0
