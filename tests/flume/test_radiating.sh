@@ -4,17 +4,17 @@
 # [[flume.damping]] table left out of a copy). Its absorber is tuned to the wave's period and
 # answers the surface extrapolated to the end of the step (flume/boundary_radiating.cpp). Checks:
 # reflection (Mansard & Funke over 14-20 s at the gauges 3.01, 3.27, 3.71 m) below 2 % (measured
-# 0.72 %; 4.1 % when the absorber answered the surface at the step's start, 6.6 % with the
-# shallow-water gain sqrt(g/h) as well); the incident height within 2 % of 0.08 m (-0.57 %); no
+# 0.55 %; 4.1 % when the absorbers answered the surface at the step's start, 6.6 % with the
+# shallow-water gain sqrt(g/h) as well); the incident height within 2 % of 0.08 m (-0.90 %); no
 # drift of the water: the mean over each period of the water let in through the sides the same
 # over the last five periods (12.5-20 s) to 1e-3 m^2 (0.1 mm of level over the 9 m tank; measured
-# 3.0e-4: after the front has passed, about 0.005 m^2 left once, it stays). The end value alone
+# 2.3e-4: after the front has passed, about 0.005 m^2 left once, it stays). The end value alone
 # swings +-0.03 m^2 with the wave's phase (it made a "2.4 mm rise in 20 s" of an earlier
 # measurement).
 # With periods after the directories (verification): linear waves (airy, H 0.02 m) of each period
 # over 45 s, the split over 35-45 s: Kr below 2 % and the incident height within 3 % (measured at
-# T 2.639 / 1.089 / 0.914 s, kh 0.5 / 1.5 / 2.0: Kr 0.30 / 0.96 / 1.31 %, incident -0.4 / -0.5 /
-# -1.2 %; at the step's start 1.77 / 5.72 / 7.85 %). The linear theory of the tuned absorber with
+# T 2.639 / 1.089 / 0.914 s, kh 0.5 / 1.5 / 2.0: Kr 0.30 / 0.96 / 1.29 %, incident -0.5 / -1.2 /
+# -2.0 %; at the step's start 1.77 / 5.72 / 7.85 %). The linear theory of the tuned absorber with
 # its gauge at the paddle is exact at its period: what is left is the flume's.
 # usage: test_radiating.sh BIN_DIR SOURCE_DIR WORK_DIR [PERIOD ...]
 set -e
