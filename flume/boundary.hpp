@@ -34,9 +34,12 @@ class Flume;
 /// of this step and the last. A velocity that a side sets before the step is the side's at the
 /// step's end (the projection's u^{n+1}); an absorber that answers the surface read at the start
 /// lags a step behind it, and that lag reflects as a phase error does: the radiating side
-/// reflected 7.9 % at kh 2 with the lag, 1.3 % without it; the wave makers' broadband absorbers
-/// up to 8.4 % over kh 0.5-2 with it, at most 5.0 % without (their linear theory: 4.6 %; README,
-/// wave generation and absorption).
+/// reflected 7.9 % at kh 2 with the lag, 1.3 % without it. The wave makers' broadband absorbers
+/// reflect up to 8.4 % over kh 0.5-2 with the lag and at most 5.0 % without it (their linear
+/// theory: 4.6 %), but the piston answering the extrapolated surface went unstable at kh 3 (its
+/// 1 cm cells at a 0.012 s step; the extrapolation doubles the gain of grid-scale noise): they
+/// read the surface at the step's start until an implicit form (the column's surface at the end
+/// of the step from the velocity being set) is built. README, wave generation and absorption.
 struct SurfaceAhead {
   double last = 0, dt_last = 0;  // the last reading (m) and the step (s) after it; 0: none yet
   double next(double now, double dt) {

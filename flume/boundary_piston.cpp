@@ -67,11 +67,12 @@ class Piston final : public Boundary {
     }
     U_ = dr * X0 * std::sin(omega_ * t1) + r * X0 * omega_ * std::cos(omega_ * t1);
     if (absorber_) {
-      // the surface at the end of the step, where the correction acts (SurfaceAhead), against what
-      // the paddle's motion makes there then
-      const double target = r * (0.5 * height_ * std::cos(omega_ * t1 - k_ * (gauge_x_ - faces_.g->xf.front())) -
-                                 chi_ * X0 * omega_ * omega_ * std::sin(omega_ * t1));
-      const double measured = ahead_.next(surface_elevation(fl, gauge_x_, level_), dt);
+      // the surface at the start of the step against what the paddle's motion makes there then
+      double r0 = 1;
+      if (ramp_ > 0 && t < ramp_) r0 = 0.5 * (1 - std::cos(M_PI * t / ramp_));
+      const double target = r0 * (0.5 * height_ * std::cos(omega_ * t - k_ * (gauge_x_ - faces_.g->xf.front())) -
+                                  chi_ * X0 * omega_ * omega_ * std::sin(omega_ * t));
+      const double measured = surface_elevation(fl, gauge_x_, level_);
       mean_error_ += std::min(1.0, dt / (10 * spec_.period)) * (measured - target - mean_error_);
       correction_ = absorber_->correct(dt, measured - mean_error_, target);
     }
@@ -85,14 +86,13 @@ class Piston final : public Boundary {
   std::vector<double> state() const override {
     if (!absorber_) return {U_};
     const auto f = absorber_->filter_state();
-    return {U_, f[0], f[1], f[2], mean_error_, correction_, ahead_.last, ahead_.dt_last};
+    return {U_, f[0], f[1], f[2], mean_error_, correction_};
   }
   void set_state(std::span<const double> s) override {
     U_ = s[0];
     if (absorber_ && s.size() >= 6) {
       absorber_->set_filter_state({s[1], s[2], s[3]});
       mean_error_ = s[4], correction_ = s[5];
-      if (s.size() >= 8) ahead_ = {s[6], s[7]};  // (a checkpoint before 2026-12-18: none)
     }
   }
   std::string describe() const override {
@@ -108,7 +108,6 @@ class Piston final : public Boundary {
   double omega_ = 0, kh_ = 0, stroke_ = 0, height_ = 0, ramp_ = 0, U_ = 0;  // height_: Biesel's far-field H
   std::optional<waves::ActiveAbsorber> absorber_;                           // active absorption (flume.wave.absorption)
   double level_ = 0, gauge_x_ = 0, k_ = 0, chi_ = 0, mean_error_ = 0, correction_ = 0;
-  SurfaceAhead ahead_;  // the first column's surface at the end of the step
 };
 
 }  // namespace

@@ -185,15 +185,14 @@ class WaveMaker final : public Boundary {
     eta_mid_ = ramp(th) * (theory_->elevation(0.0, th) - eta_offset_);
     theory_->velocity_column(0.0, t1, z_, uw_, ww_);
     if (absorber_) {
-      // what came back: the surface in the first column against the target there, both at the end
-      // of the step, where the correction acts (SurfaceAhead, boundary.hpp)
-      const double measured = ahead_.next(surface_elevation(fl, gauge_x_, level_), dt);
+      // what came back: the surface in the first column against the target there
+      const double measured = surface_elevation(fl, gauge_x_, level_);
       // the target holds the set-down of the wave train, -k H^2 / (8 sinh 2kh) at full height
       // (Longuet-Higgins & Stewart 1962), growing with the energy (r^2); what mean is left in
       // eta_R (the flume's slow level changes) is not a wave to absorb: a low-pass over ten periods
       // takes it out (the filter's DC gain would otherwise pump water in or out)
-      const double r = r_end_;
-      const double target = r * (theory_->elevation(gauge_x_ - x0_, t1) - eta_offset_) + r * r * set_down_;
+      const double r = ramp(t);
+      const double target = r * (theory_->elevation(gauge_x_ - x0_, t) - eta_offset_) + r * r * set_down_;
       if (time_scale_ > 0) mean_error_ += std::min(1.0, dt / (10 * time_scale_)) * (measured - target - mean_error_);
       correction_ = absorber_->correct(dt, measured - mean_error_, target);
     }
@@ -231,7 +230,6 @@ class WaveMaker final : public Boundary {
     if (absorber_) {
       const auto f = absorber_->filter_state();
       s.insert(s.end(), f.begin(), f.end());
-      s.push_back(ahead_.last), s.push_back(ahead_.dt_last);
     }
     return s;
   }
@@ -240,8 +238,7 @@ class WaveMaker final : public Boundary {
     std::size_t k = 6;
     for (double& u : uw_) u = s[k++];
     for (double& w : ww_) w = s[k++];
-    if (absorber_) absorber_->set_filter_state({s[k], s[k + 1], s[k + 2]}), k += 3;
-    if (absorber_ && s.size() >= k + 2) ahead_ = {s[k], s[k + 1]};  // (a checkpoint before 2026-12-18: none)
+    if (absorber_) absorber_->set_filter_state({s[k], s[k + 1], s[k + 2]});
   }
 
   std::string describe() const override {
@@ -387,7 +384,6 @@ class WaveMaker final : public Boundary {
   std::vector<double> z_, uw_, ww_;
   std::optional<waves::ActiveAbsorber> absorber_;  // active absorption (flume/waves/absorption.hpp)
   double x0_ = 0, gauge_x_ = 0, correction_ = 0, mean_error_ = 0, set_down_ = 0;
-  SurfaceAhead ahead_;  // the first column's surface at the end of the step
 };
 
 }  // namespace
