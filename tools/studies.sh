@@ -22,7 +22,7 @@ while (($#)); do
 done
 if ((${#files[@]} == 0)); then
   files=(dambreak_refine dambreak_cfl regular_waves_refine dem_dt contact_stiffness packed_seeds
-         packed_stiffness sq_search_tolerance coupling_window coupling_cycle)
+         packed_stiffness sq_search_tolerance coupling_window coupling_cycle paper_packs)
   files=("${files[@]/#/cases/studies/}")
   files=("${files[@]/%/.toml}")
 fi
