@@ -38,8 +38,8 @@ class Flume;
 /// reflect up to 8.4 % over kh 0.5-2 with the lag and at most 5.0 % without it (their linear
 /// theory: 4.6 %), but the piston answering the extrapolated surface went unstable at kh 3 (its
 /// 1 cm cells at a 0.012 s step; the extrapolation doubles the gain of grid-scale noise): they
-/// read the surface at the step's start until an implicit form (the column's surface at the end
-/// of the step from the velocity being set) is built. README, wave generation and absorption.
+/// read the surface at the step's start (an implicit form from the first column's volume balance
+/// did worse, 5-10 %). README, wave generation and absorption.
 struct SurfaceAhead {
   double last = 0, dt_last = 0;  // the last reading (m) and the step (s) after it; 0: none yet
   double next(double now, double dt) {
