@@ -592,13 +592,11 @@ std::string Flume::wave_source_text() const { return wave_source_ ? wave_source_
 
 std::string Flume::constructed_text() const {
   std::string terms;
-  for (const auto& t : terms_) {
-    terms += fmt::format("{}{}", terms.empty() ? "" : ", ", t->name());
-    if (std::string_view(t->name()) == "damping zone")  // where the zones lie (one may be given in wavelengths)
-      for (std::size_t k = 0; k < cfg_.damping.size(); ++k)
-        terms += fmt::format("{}x {:.4g} to {:.4g} m", k ? ", " : " (", cfg_.damping[k].x0, cfg_.damping[k].x1) +
-                 (k + 1 == cfg_.damping.size() ? ")" : "");
-  }
+  for (const auto& t : terms_) terms += fmt::format("{}{}", terms.empty() ? "" : ", ", t->name());
+  // where the damping zones lie (one may be given in wavelengths)
+  for (std::size_t k = 0; k < cfg_.damping.size(); ++k)
+    terms += fmt::format("{}x {:.4g} to {:.4g} m{}", k ? ", " : " (zones at ", cfg_.damping[k].x0, cfg_.damping[k].x1,
+                         k + 1 == cfg_.damping.size() ? ")" : "");
   std::string porous = "none";
   if (porous_) {
     porous = fmt::format("{} zone{} (", cfg_.porous.size(), cfg_.porous.size() == 1 ? "" : "s");
