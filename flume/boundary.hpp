@@ -13,6 +13,7 @@
 // The flume calls a
 // side once per phase (a loop over the side's faces inside), never per cell.
 #pragma once
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <span>
@@ -31,23 +32,40 @@ class WaveTheory;
 class Flume;
 
 /// A gauge's surface at the end of a step, extrapolated linearly from its readings at the starts
-/// of this step and the last. A velocity that a side sets before the step is the side's at the
-/// step's end (the projection's u^{n+1}); an absorber that answers the surface read at the start
-/// lags a step behind it, and that lag reflects as a phase error does: the radiating side
-/// reflected 7.9 % at kh 2 with the lag, 1.3 % without it. The wave makers' broadband absorbers
-/// reflect up to 8.4 % over kh 0.5-2 with the lag and at most 5.0 % without it (their linear
-/// theory: 4.6 %), but the piston answering the extrapolated surface went unstable at kh 3 (its
-/// 1 cm cells at a 0.012 s step; the extrapolation doubles the gain of grid-scale noise): they
-/// read the surface at the step's start (an implicit form from the first column's volume balance
-/// did worse, 5-10 %). README, wave generation and absorption.
+/// of the steps. A velocity that a side sets before the step is the side's at the step's end (the
+/// projection's u^{n+1}); an absorber that answers the surface read at the start lags a step
+/// behind it, and that lag reflects as a phase error does: the radiating side reflected 7.9 % at
+/// kh 2 with the lag, 1.3 % without it; the generating side's broadband absorber up to 8.4 % over
+/// kh 0.5-2 with it, at most 5.0 % without it (its filter's linear theory: 4.6 %). The radiating
+/// side extrapolates from its last two readings. The generating side low-passes the slope over
+/// `smoothing` = lead_smoothing(): the two-point slope triples the gain of step-to-step noise
+/// (now + (now - last) at the highest frequency a step resolves). The piston answers the surface
+/// read at the step's start: with the lead (either slope) the air above its steep waves at kh 3
+/// (1 cm cells, H/L 0.043) ran away by 8-9 s in three of five 20 s runs, without it in neither of
+/// two (one without absorption at all) (README, wave generation and absorption).
 struct SurfaceAhead {
   double last = 0, dt_last = 0;  // the last reading (m) and the step (s) after it; 0: none yet
+  double smoothing = 0;          // time constant (s) of the slope's low-pass; 0: the last two readings
+  double slope = 0;              // the low-passed slope (m/s), with smoothing > 0
   double next(double now, double dt) {
-    const double ahead = dt_last > 0 ? now + dt * (now - last) / dt_last : now;
+    double ahead = now;
+    if (smoothing > 0) {
+      if (dt_last > 0) slope += dt_last / (smoothing + dt_last) * ((now - last) / dt_last - slope);
+      ahead = now + dt * slope;
+    } else if (dt_last > 0) {
+      ahead = now + dt * (now - last) / dt_last;
+    }
     last = now, dt_last = dt;
     return ahead;
   }
 };
+
+/// The time constant of a wave maker's lead (SurfaceAhead::smoothing): 0.05 sqrt(h / g) (s),
+/// Froude-scaled with the depth h at the paddle (0.010 s at h = 0.4 m; omega tau_f = 0.07 at kh 2,
+/// the shortest wave the broadband filter is made for). Measured at h = 0.4 m (the largest
+/// reflection over kh 0.5-2, test flume_paddle_reflection): 0.01 s 5.0 %, 0.015 s 5.1 %, 0.03 s
+/// 5.5 %; with the two-point slope 4.8 %.
+inline double lead_smoothing(double depth, double g) { return 0.05 * std::sqrt(depth / g); }
 
 /// The faces of one side, numbered m = 0 .. n-1 along it (j on the left and right, i on the
 /// bottom and top), and the cells and faces beside them.

@@ -81,7 +81,7 @@ class Radiating final : public Boundary {
   void set_state(std::span<const double> s) override {
     absorber_->set_filter_state({s[0], s[1], s[2]});
     eta_ = s[3], mean_ = s[4], U_ = s[5];
-    if (s.size() > 7) ahead_ = {s[6], s[7]};  // (a checkpoint before 2026-12-18: none)
+    if (s.size() > 7) ahead_.last = s[6], ahead_.dt_last = s[7];  // (a checkpoint before 2026-12-18: none)
   }
   std::string describe() const override {
     return fmt::format("right: radiating (an absorbing boundary, {}) at depth {:.4g} m, the mean level over {:.3g} s",

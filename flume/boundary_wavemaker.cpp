@@ -21,7 +21,10 @@
 // against the target there, eta_R = eta - eta_target, drives a depth-uniform correction
 // u_c = -(G * eta_R)(t) added to the wet faces, so that waves coming back from the flume (the
 // caisson's reflection) leave instead of re-reflecting (Schaffer & Klopman 2000; the filters G and
-// their reflection, 3-5 % over kh 0.5-2, in flume/waves/absorption.hpp). The mean of eta_R (the
+// their reflection, 3-5 % over kh 0.5-2, in flume/waves/absorption.hpp). The correction is the
+// side's velocity at the end of the step, so eta and the target are those there: eta extrapolated
+// on its low-passed slope (SurfaceAhead, boundary.hpp; answering the surface read at the step's
+// start lagged a step and reflected up to 8.4 %, now at most 5.0 %, measured). The mean of eta_R (the
 // set-down under the wave train, Longuet-Higgins & Stewart 1962) is removed by a low-pass over
 // ten periods first: absorbing it would pump water in and lift the flume's level.
 //
@@ -170,6 +173,7 @@ class WaveMaker final : public Boundary {
       set_down_ = -k * H * H / (8 * std::sinh(2 * k * h));
     }
     absorber_ = make_paddle_absorber(spec_, g);
+    ahead_.smoothing = lead_smoothing(spec_.depth, g);
   }
 
   std::string_view kind() const override { return "generating"; }
@@ -185,14 +189,15 @@ class WaveMaker final : public Boundary {
     eta_mid_ = ramp(th) * (theory_->elevation(0.0, th) - eta_offset_);
     theory_->velocity_column(0.0, t1, z_, uw_, ww_);
     if (absorber_) {
-      // what came back: the surface in the first column against the target there
-      const double measured = surface_elevation(fl, gauge_x_, level_);
+      // what came back: the surface in the first column against the target there, both at the end
+      // of the step, where the correction acts (SurfaceAhead, boundary.hpp)
+      const double measured = ahead_.next(surface_elevation(fl, gauge_x_, level_), dt);
       // the target holds the set-down of the wave train, -k H^2 / (8 sinh 2kh) at full height
       // (Longuet-Higgins & Stewart 1962), growing with the energy (r^2); what mean is left in
       // eta_R (the flume's slow level changes) is not a wave to absorb: a low-pass over ten periods
       // takes it out (the filter's DC gain would otherwise pump water in or out)
-      const double r = ramp(t);
-      const double target = r * (theory_->elevation(gauge_x_ - x0_, t) - eta_offset_) + r * r * set_down_;
+      const double r = r_end_;
+      const double target = r * (theory_->elevation(gauge_x_ - x0_, t1) - eta_offset_) + r * r * set_down_;
       if (time_scale_ > 0) mean_error_ += std::min(1.0, dt / (10 * time_scale_)) * (measured - target - mean_error_);
       correction_ = absorber_->correct(dt, measured - mean_error_, target);
     }
@@ -222,14 +227,15 @@ class WaveMaker final : public Boundary {
       F_in[std::size_t(m)] = std::clamp((surface - g.yf[std::size_t(m)]) / g.dy[std::size_t(m)], 0.0, 1.0);
   }
 
-  // t_end, r_end, eta_end, eta_mid, correction, mean_error, uw, ww (faces each), the absorber's filter
+  // t_end, r_end, eta_end, eta_mid, correction, mean_error, uw, ww (faces each), the absorber's
+  // filter (x1, x2, e) and its surface ahead (last, dt_last, slope)
   std::vector<double> state() const override {
     std::vector<double> s{t_end_, r_end_, eta_end_, eta_mid_, correction_, mean_error_};
     s.insert(s.end(), uw_.begin(), uw_.end());
     s.insert(s.end(), ww_.begin(), ww_.end());
     if (absorber_) {
       const auto f = absorber_->filter_state();
-      s.insert(s.end(), f.begin(), f.end());
+      s.insert(s.end(), {f[0], f[1], f[2], ahead_.last, ahead_.dt_last, ahead_.slope});
     }
     return s;
   }
@@ -238,7 +244,11 @@ class WaveMaker final : public Boundary {
     std::size_t k = 6;
     for (double& u : uw_) u = s[k++];
     for (double& w : ww_) w = s[k++];
-    if (absorber_) absorber_->set_filter_state({s[k], s[k + 1], s[k + 2]});
+    if (!absorber_) return;
+    absorber_->set_filter_state({s[k], s[k + 1], s[k + 2]});
+    if (s.size() >= k + 6) {  // (a checkpoint before 2026-12-18 has no lead's state)
+      ahead_.last = s[k + 3], ahead_.dt_last = s[k + 4], ahead_.slope = s[k + 5];
+    }
   }
 
   std::string describe() const override {
@@ -384,6 +394,7 @@ class WaveMaker final : public Boundary {
   std::vector<double> z_, uw_, ww_;
   std::optional<waves::ActiveAbsorber> absorber_;  // active absorption (flume/waves/absorption.hpp)
   double x0_ = 0, gauge_x_ = 0, correction_ = 0, mean_error_ = 0, set_down_ = 0;
+  SurfaceAhead ahead_;  // the first column's surface at the end of the step
 };
 
 }  // namespace

@@ -7,14 +7,14 @@
 # maker, whose target is still water (H 1e-6 m), and what it reflects passes the gauges again
 # right-going. Bin by bin over 0-40 s (waves_analysis.transient_split), the right-going energy over
 # the left-going one within 0.04 Hz of each kh is the wave maker's reflection there.
-# Checks (a wave maker of either kind, `generating` and `piston`): with its broadband absorber
-# below 9 % at kh 0.5, 0.96, 1.5, 2.0 (measured 4.6 / 7.8 / 7.8 / 3.3 % generating, 4.6 / 8.0 / 7.5
-# / 3.3 % piston: above the 5 % aimed at over kh 0.75-1.5; the filter's linear theory with the
-# gauge at the paddle: 3.2 / 4.6 / - / 4.6 % at kh 0.5 / 1 / 2, flume/waves/absorption.hpp. The
-# absorber answers the surface read at the step's start, a step behind the velocity it sets; the
-# surface extrapolated to the step's end gave 3.4 / 4.8 / 4.6 / 4.2 %, but made the piston
-# unstable at kh 3: flume/boundary.hpp, SurfaceAhead); and, the method's own check, without
-# absorption the generating side reflects like a wall: within 5 % of 100 % (97-101 %).
+# Checks (a wave maker of either kind, `generating` and `piston`, broadband absorber): the
+# generating side below 5.5 % at kh 0.5, 0.96, 1.5, 2.0 (measured 3.4 / 5.0 / 5.0 / 4.3 %: it
+# answers the surface extrapolated to the step's end, flume/boundary.hpp SurfaceAhead; the filter's
+# linear theory with the gauge at the paddle 3.2 / 4.6 / - / 4.6 % at kh 0.5 / 1 / 2,
+# flume/waves/absorption.hpp); the piston below 9 % (measured 4.6 / 8.0 / 7.5 / 3.3 %: it answers the
+# surface read at the step's start, a step behind the velocity it sets, since with the lead the air
+# above its kh 3 waves ran away); and, the method's own check, without absorption the generating
+# side reflects like a wall: within 5 % of 100 % (97-101 %).
 # usage: test_paddle_reflection.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -e
 bin=$1 src=$2 work=$3
@@ -38,7 +38,7 @@ sys.path.insert(0, sys.argv[2])
 import h5py
 import waves_analysis as wa
 h, ok = 0.4, True
-for name, lo, hi in (('generating', 0.0, 0.09), ('piston', 0.0, 0.09), ('none', 0.95, 1.05)):
+for name, lo, hi in (('generating', 0.0, 0.055), ('piston', 0.0, 0.09), ('none', 0.95, 1.05)):
     f = h5py.File(f'{sys.argv[1]}/{name}.h5', 'r')
     t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
     fr, Zi, Zr = wa.transient_split(t, eta[:, 1:4], x[1:4], h, 40.0)
