@@ -112,13 +112,15 @@ struct View {
   const Particles& p;
   const SuperquadricShapes& S;
   const double *cs, *sn, *ia, *ib;
+  const int* cls;  // class_index of each superquadric's exponent
   explicit View(const Context& c)
       : p(c.p),
         S(c.p.shapes),
         cs(c.scratch.sq_cos.data()),
         sn(c.scratch.sq_sin.data()),
         ia(c.scratch.sq_ia.data()),
-        ib(c.scratch.sq_ib.data()) {}
+        ib(c.scratch.sq_ib.data()),
+        cls(c.scratch.sq_class.data()) {}
   /// The shape of the superquadric k, with the step's inverses of its half-axes.
   Shape shape(std::size_t k) const { return Shape{S.a[k], S.b[k], S.n[k], ia[k], ib[k]}; }
 };
@@ -142,19 +144,38 @@ void superquadric_orientations(Context& c) {
     t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
   }
   // (apart: a checkpoint restores the angle caches, not these)
-  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size());
+  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size()), t.sq_class.resize(S.size());
   for (std::size_t k = 0; k < S.size(); ++k) t.sq_ia[k] = 1.0 / S.a[k], t.sq_ib[k] = 1.0 / S.b[k];
-  for (std::size_t k = 0; k < S.size(); ++k) {
+  for (std::size_t k = 0; k < S.size(); ++k)  // class_index without branches
+    t.sq_class[k] = static_cast<int>(S.n[k] == 2.0) + 2 * static_cast<int>(S.n[k] == 4.0);
+  auto one = [&](std::size_t k) {
     const double th = p.theta[static_cast<std::size_t>(S.particle[k])], d = th - t.sq_theta_ref[k];
     if (!(std::abs(d) < 2e-2)) {
       t.sq_theta_ref[k] = th, t.sq_cos_ref[k] = std::cos(th), t.sq_sin_ref[k] = std::sin(th);
       t.sq_cos[k] = t.sq_cos_ref[k], t.sq_sin[k] = t.sq_sin_ref[k];
-      continue;
+      return;
     }
     double cs = t.sq_cos_ref[k], sn = t.sq_sin_ref[k];
     sq::detail::turn(cs, sn, d);
     t.sq_cos[k] = cs, t.sq_sin[k] = sn;
+  };
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  // two at a time where both turns are short (the usual step): the same operations in two lanes
+  for (; k + 1 < S.size(); k += 2) {
+    const double th0 = p.theta[static_cast<std::size_t>(S.particle[k])];
+    const double th1 = p.theta[static_cast<std::size_t>(S.particle[k + 1])];
+    const double d0 = th0 - t.sq_theta_ref[k], d1 = th1 - t.sq_theta_ref[k + 1];
+    if (!(std::abs(d0) < 2e-2 && std::abs(d1) < 2e-2)) {
+      one(k), one(k + 1);
+      continue;
+    }
+    sq::detail::V2 cs{t.sq_cos_ref[k], t.sq_cos_ref[k + 1]}, sn{t.sq_sin_ref[k], t.sq_sin_ref[k + 1]};
+    sq::detail::turn_pair(cs, sn, sq::detail::V2{d0, d1});
+    t.sq_cos[k] = cs[0], t.sq_cos[k + 1] = cs[1], t.sq_sin[k] = sn[0], t.sq_sin[k + 1] = sn[1];
   }
+#endif
+  for (; k < S.size(); ++k) one(k);
 }
 
 void sq_sq(Context& c) {
@@ -174,8 +195,8 @@ void sq_sq(Context& c) {
     const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
     const Shape si = v.shape(a), sj = v.shape(b);
     ContactGeometry g;
-    if (!sq_sq_dispatch(3 * class_index(si.n) + class_index(sj.n), si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j],
-                        cs[b], sn[b], L.start_i[k], L.start_j[k], g, count, c.sq_tolerance)) {
+    if (!sq_sq_dispatch(3 * v.cls[a] + v.cls[b], si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j], cs[b], sn[b],
+                        L.start_i[k], L.start_j[k], g, count, c.sq_tolerance)) {
       L.e_s[k] = 0.0;
       continue;
     }

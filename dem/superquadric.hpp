@@ -329,6 +329,7 @@ inline const Circle64& circle64() {
   static const Circle64 table;
   return table;
 }
+
 }  // namespace detail
 
 /// The point of i's surface deepest in j's potential, as the direction w = (cos phi, sin phi) of
@@ -450,6 +451,13 @@ inline V2 v_copysign(V2 m, V2 s) {
   return (V2)(((V2i)m & ~sign) | ((V2i)s & sign));
 }
 inline V2 v_sqrt(V2 x) { return (V2)_mm_sqrt_pd((__m128d)x); }
+/// turn() of both lanes by t, each |t| below 2e-2 (its series): the same operations.
+[[gnu::always_inline]] inline void turn_pair(V2& c, V2& s, V2 t) {
+  const V2 t2 = t * t;
+  const V2 ct = 1.0 - t2 * (0.5 - t2 * (1.0 / 24.0)), st = t * (1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0)));
+  const V2 c2 = c * ct - s * st, s2 = s * ct + c * st, k = 1.5 - 0.5 * (c2 * c2 + s2 * s2);
+  c = c2 * k, s = s2 * k;
+}
 
 /// Lane k: the surface of shape s[k] at (c[k], sn[k]) (guess r0[k]) in the potential of o[k]
 /// through the frame f[k]: g[k], d1[k], d2[k] and of the jets J[k] the point and r, r', r''.
@@ -495,6 +503,15 @@ inline V2 v_sqrt(V2 x) { return (V2)_mm_sqrt_pd((__m128d)x); }
   }
 }
 
+/// relative_frame(i into j) in lane 0 and relative_frame(j into i) in lane 1: the same operations.
+[[gnu::always_inline]] inline void relative_frames_pair(double xi, double yi, double ci, double si, double xj,
+                                                        double yj, double cj, double sj, Frame& fij, Frame& fji) {
+  const V2 X{xi, xj}, Y{yi, yj}, C{ci, cj}, S{si, sj}, Xo{xj, xi}, Yo{yj, yi}, Co{cj, ci}, So{sj, si};
+  const V2 dx = X - Xo, dy = Y - Yo;
+  const V2 fc = Co * C + So * S, fs = Co * S - So * C, tx = Co * dx + So * dy, ty = -So * dx + Co * dy;
+  fij = {fc[0], fs[0], tx[0], ty[0]}, fji = {fc[1], fs[1], tx[1], ty[1]};
+}
+
 /// normal_and_radius<4> of lane k: shape s[k] at (x[k], y[k]), the same operations lane by lane.
 [[gnu::always_inline]] inline void normal_and_radius_pair4(const Shape* const s[2], const double x[2],
                                                            const double y[2], double nx[2], double ny[2],
@@ -511,6 +528,36 @@ inline V2 v_sqrt(V2 x) { return (V2)_mm_sqrt_pd((__m128d)x); }
   const V2 t = 1.0 / (capped ? g : g * k), m = capped ? t : k * t;
   const V2 Nx = gx * m, Ny = gy * m, R = capped ? cap : g2 * g2 * t;
   nx[0] = Nx[0], nx[1] = Nx[1], ny[0] = Ny[0], ny[1] = Ny[1], rho[0] = R[0], rho[1] = R[1];
+}
+
+/// newton_step<4> of both lanes of depth_derivatives_pair4 (shape s[k] at (c[k], sn[k]), its
+/// evaluation g0[k], d1[k], d2[k], J[k], warm start w[k]), the same operations lane by lane; where
+/// both steps are below the series' 2e-2 rad and not flat (nearly every warm step) in the two
+/// lanes of a register, else by newton_step itself. w, p, g, st: as newton_step sets them.
+[[gnu::always_inline]] inline void newton_step_pair4(const Shape* const s[2], const double c[2], const double sn[2],
+                                                     const double g0[2], const double d1[2], const double d2[2],
+                                                     const SurfaceJet J[2], WarmStart* const w[2], double* const p[2],
+                                                     double g[2], Newton st[2], double tol) {
+  const V2 G0{g0[0], g0[1]}, G1{d1[0], d1[1]}, G2{d2[0], d2[1]};
+  const V2 q = -G1 / G2, lo = V2{} - 0.25, hi = V2{} + 0.25;
+  const V2 step = q < lo ? lo : hi < q ? hi : q;  // std::clamp
+  const V2i usual = (G2 > 0.0) & !(0.5 * v_abs(G1 * step) < 1e-14) & (v_abs(step) < 2e-2);
+  const V2i done = v_abs(step) < tol;
+  if (!(usual[0] && usual[1] && done[0] && done[1])) {
+    for (int k = 0; k < 2; ++k)
+      st[k] = newton_step<4>(*s[k], c[k], sn[k], g0[k], d1[k], d2[k], J[k], *w[k], p[k], g[k], tol);
+    return;
+  }
+  // turn() by the step (its series), then r there, the points, the quadratic's minimum
+  const V2 C{c[0], c[1]}, Sn{sn[0], sn[1]}, r{J[0].r, J[1].r}, r1{J[0].r1, J[1].r1}, r2{J[0].r2, J[1].r2};
+  V2 Cn = C, Sn2 = Sn;
+  turn_pair(Cn, Sn2, step);
+  const V2 r0 = r + step * (r1 + 0.5 * step * r2);
+  const V2 P0 = r0 * Cn, P1 = r0 * Sn2, G = G0 + 0.5 * G1 * step;
+  for (int k = 0; k < 2; ++k) {
+    *w[k] = {Cn[k], Sn2[k], r0[k]};
+    p[k][0] = P0[k], p[k][1] = P1[k], g[k] = G[k], st[k] = Newton::kDone;
+  }
 }
 #endif
 }  // namespace detail
@@ -532,15 +579,22 @@ template <int Ni, int Nj>
 bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                    double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
                    SearchCounters* count = nullptr, double tol = kSearchTolerance) {
-  const Frame fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
-  const Frame fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
+  Frame fij, fji;
+#if defined(__SSE2__)
+  if constexpr (Ni == 4 && Nj == 4) {
+    detail::relative_frames_pair(xi, yi, ci, s_i, xj, yj, cj, s_j, fij, fji);
+  } else
+#endif
+  {
+    fij = relative_frame(xi, yi, ci, s_i, xj, yj, cj, s_j);
+    fji = relative_frame(xj, yj, cj, s_j, xi, yi, ci, s_i);
+  }
   double pi[2], pj[2];  // the contact points in their particles' frames
   // Both searches warm (most steps): their first Newton evaluations side by side; a search
   // that does not end after it goes on in deepest() from its second iteration or its fallback
   // (the same numbers as one deepest()).
   detail::Newton st_i = detail::Newton::kNotRun, st_j = detail::Newton::kNotRun;
-  double g_i = 0.0, g_j = 0.0;
-  WarmStart v_i = w_i, v_j = w_j;
+  double g_i = 0.0, g_j = 0.0;  // (the first iteration turns w_i, w_j on as deepest() would)
 #if defined(__SSE2__)
   if constexpr (Ni == 4 && Nj == 4) {
     if (std::isfinite(w_i.c) && std::isfinite(w_j.c)) {
@@ -550,31 +604,35 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
       double g0[2], d1[2], d2[2];
       SurfaceJet J[2];
       detail::depth_derivatives_pair4(own, other, fr, c, sn, r0, g0, d1, d2, J);
-      st_i = detail::newton_step<4>(si, c[0], sn[0], g0[0], d1[0], d2[0], J[0], v_i, pi, g_i, tol);
-      st_j = detail::newton_step<4>(sj, c[1], sn[1], g0[1], d1[1], d2[1], J[1], v_j, pj, g_j, tol);
+      WarmStart* v[2] = {&w_i, &w_j};
+      double* p[2] = {pi, pj};
+      double g[2];
+      detail::Newton st[2];
+      detail::newton_step_pair4(own, c, sn, g0, d1, d2, J, v, p, g, st, tol);
+      st_i = st[0], st_j = st[1], g_i = g[0], g_j = g[1];
     }
   }
 #endif
   // the iteration deepest() takes a search on at (0: from the start), -1: ended
-  auto begun = [&](detail::Newton st, const WarmStart& v, WarmStart& w) {
+  auto begun = [&](detail::Newton st) {
     if (st == detail::Newton::kNotRun) return 0;
-    w = v;
     if (count) ++count->iterations, count->calls += st == detail::Newton::kDone;
     return st == detail::Newton::kDone ? -1 : st == detail::Newton::kGoOn ? 1 : 12;
   };
-  if (const int k = begun(st_i, v_i, w_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k, tol);
+  if (const int k = begun(st_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k, tol);
   if (g_i >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
     return false;
   }
-  if (const int k = begun(st_j, v_j, w_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k, tol);
+  if (const int k = begun(st_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k, tol);
   // Two convex shapes that overlap each have a point inside the other: a warm start that ends
   // outside followed a minimum that is no longer the deepest; search again from samples.
   if (g_j >= 0.0) {
     w_j = WarmStart{};
     deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, 0, tol);
   }
-  double nx[2], ny[2];  // the normals of i at pi and of j at pj, in their frames
+  double nx[2], ny[2];        // the normals of i at pi and of j at pj, in their frames
+  double cix, ciy, cjx, cjy;  // the centres of the virtual circles (world frame)
 #if defined(__SSE2__)
   if constexpr (Ni == 4 && Nj == 4) {
     const Shape* own[2] = {&si, &sj};
@@ -582,16 +640,24 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
     double rho[2];
     detail::normal_and_radius_pair4(own, x, y, nx, ny, rho);
     g.rho_i = rho[0], g.rho_j = rho[1];
+    // the contact points and the circles' centres in the world frame, i in lane 0, j in lane 1
+    using detail::V2;
+    const V2 X{xi, xj}, Y{yi, yj}, C{ci, cj}, S{s_i, s_j}, px{pi[0], pj[0]}, py{pi[1], pj[1]};
+    const V2 Nx{nx[0], nx[1]}, Ny{ny[0], ny[1]}, R{rho[0], rho[1]};
+    const V2 PX = X + C * px - S * py, PY = Y + S * px + C * py;
+    const V2 CX = PX - R * (C * Nx - S * Ny), CY = PY - R * (S * Nx + C * Ny);
+    g.pix = PX[0], g.piy = PY[0], g.pjx = PX[1], g.pjy = PY[1];
+    cix = CX[0], ciy = CY[0], cjx = CX[1], cjy = CY[1];
   } else
 #endif
   {
     g.rho_i = normal_and_radius<Ni>(si, pi[0], pi[1], nx[0], ny[0]);
     g.rho_j = normal_and_radius<Nj>(sj, pj[0], pj[1], nx[1], ny[1]);
+    g.pix = xi + ci * pi[0] - s_i * pi[1], g.piy = yi + s_i * pi[0] + ci * pi[1];
+    cix = g.pix - g.rho_i * (ci * nx[0] - s_i * ny[0]), ciy = g.piy - g.rho_i * (s_i * nx[0] + ci * ny[0]);
+    g.pjx = xj + cj * pj[0] - s_j * pj[1], g.pjy = yj + s_j * pj[0] + cj * pj[1];
+    cjx = g.pjx - g.rho_j * (cj * nx[1] - s_j * ny[1]), cjy = g.pjy - g.rho_j * (s_j * nx[1] + cj * ny[1]);
   }
-  g.pix = xi + ci * pi[0] - s_i * pi[1], g.piy = yi + s_i * pi[0] + ci * pi[1];
-  const double cix = g.pix - g.rho_i * (ci * nx[0] - s_i * ny[0]), ciy = g.piy - g.rho_i * (s_i * nx[0] + ci * ny[0]);
-  g.pjx = xj + cj * pj[0] - s_j * pj[1], g.pjy = yj + s_j * pj[0] + cj * pj[1];
-  const double cjx = g.pjx - g.rho_j * (cj * nx[1] - s_j * ny[1]), cjy = g.pjy - g.rho_j * (s_j * nx[1] + cj * ny[1]);
   const double dx = cjx - cix, dy = cjy - ciy, d = std::sqrt(dx * dx + dy * dy);
   g.delta = g.rho_i + g.rho_j - d;
   unit_or_x(dx, dy, d, g.nx, g.ny);

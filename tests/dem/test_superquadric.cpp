@@ -262,6 +262,11 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
     const double a_i = A.a;
     sq::WarmStart wi, wj;
     sq::ContactGeometry g0{};
+    // a step before (from samples), then this one
+    const double e = 1e-7 * a_i, ti0 = ti - 1e-6;
+    if (!sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti0), std::sin(ti0), B, xj - e, yj, std::cos(tj), std::sin(tj), wi,
+                                 wj, g0))
+      continue;
     if (!sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, xj, yj, std::cos(tj), std::sin(tj), wi, wj,
                                  g0))
       continue;
@@ -297,6 +302,23 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
     EXPECT_EQ(pj.c, qj.c);
     EXPECT_EQ(pj.s, qj.s);
     EXPECT_EQ(pj.r, qj.r);
+    // i's warm start only (j's dropped, as while i was outside j): i's search is the one at a
+    // time, j's the one from samples
+    sq::WarmStart oi = wi, oj, vj;
+    sq::ContactGeometry h{};
+    const bool closed_i = sq::contact_sq_sq<4, 4>(A, 0, 0, ci, si, B, xj + dx, yj + dy, cj, sj, oi, oj, h);
+    ASSERT_TRUE(closed_i) << "trial " << trial;
+    double V[2];
+    sq::deepest<4, 4>(B, A, fji, vj, V);
+    EXPECT_EQ(h.pix, g.pix) << "trial " << trial;
+    EXPECT_EQ(h.piy, g.piy) << "trial " << trial;
+    EXPECT_EQ(h.pjx, Xj + cj * V[0] - sj * V[1]) << "trial " << trial;
+    EXPECT_EQ(h.pjy, Yj + sj * V[0] + cj * V[1]) << "trial " << trial;
+    EXPECT_EQ(oi.c, qi.c);
+    EXPECT_EQ(oi.s, qi.s);
+    EXPECT_EQ(oi.r, qi.r);
+    EXPECT_EQ(oj.c, vj.c);
+    EXPECT_EQ(oj.r, vj.r);
   }
   EXPECT_GE(compared, 200);
   EXPECT_GE(paired_moves, 150);
