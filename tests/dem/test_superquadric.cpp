@@ -248,6 +248,13 @@ TEST(Superquadric, IntegerExponentFastPathsMatchStdPow) {
   EXPECT_GE(compared, 30);
 }
 
+/// Two warm starts the same to the bit.
+void expect_same(const sq::WarmStart& a, const sq::WarmStart& b, int trial) {
+  EXPECT_EQ(a.c, b.c) << "trial " << trial;
+  EXPECT_EQ(a.s, b.s) << "trial " << trial;
+  EXPECT_EQ(a.r, b.r) << "trial " << trial;
+}
+
 TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
   // n = 4 pairs with both warm starts set take their first Newton evaluations side by side
   // (two lanes of a register) and the root of r from the carried radius; the result must be
@@ -296,12 +303,8 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
     const double Xj = xj + dx, Yj = yj + dy;
     EXPECT_EQ(g.pjx, Xj + cj * Q[0] - sj * Q[1]) << "trial " << trial;
     EXPECT_EQ(g.pjy, Yj + sj * Q[0] + cj * Q[1]) << "trial " << trial;
-    EXPECT_EQ(pi.c, qi.c);
-    EXPECT_EQ(pi.s, qi.s);
-    EXPECT_EQ(pi.r, qi.r);
-    EXPECT_EQ(pj.c, qj.c);
-    EXPECT_EQ(pj.s, qj.s);
-    EXPECT_EQ(pj.r, qj.r);
+    expect_same(pi, qi, trial);
+    expect_same(pj, qj, trial);
     // i's warm start only (j's dropped, as while i was outside j): i's search is the one at a
     // time, j's the one from samples
     sq::WarmStart oi = wi, oj, vj;
@@ -314,11 +317,8 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
     EXPECT_EQ(h.piy, g.piy) << "trial " << trial;
     EXPECT_EQ(h.pjx, Xj + cj * V[0] - sj * V[1]) << "trial " << trial;
     EXPECT_EQ(h.pjy, Yj + sj * V[0] + cj * V[1]) << "trial " << trial;
-    EXPECT_EQ(oi.c, qi.c);
-    EXPECT_EQ(oi.s, qi.s);
-    EXPECT_EQ(oi.r, qi.r);
-    EXPECT_EQ(oj.c, vj.c);
-    EXPECT_EQ(oj.r, vj.r);
+    expect_same(oi, qi, trial);
+    expect_same(oj, vj, trial);
   }
   EXPECT_GE(compared, 200);
   EXPECT_GE(paired_moves, 150);
