@@ -36,7 +36,7 @@ class Flume;
 /// projection's u^{n+1}); an absorber that answers the surface read at the start lags a step
 /// behind it, and that lag reflects as a phase error does: the radiating side reflected 7.9 % at
 /// kh 2 with the lag, 1.3 % without it; the generating side's broadband absorber up to 8.4 % over
-/// kh 0.5-2 with it, at most 5.0 % without it (its filter's linear theory: 4.6 %). The radiating
+/// kh 0.5-2 with it, at most 5.3 % without it (its filter's linear theory: 4.6 %). The radiating
 /// side extrapolates from its last two readings. The generating side low-passes the slope over
 /// `smoothing` = lead_smoothing(): the two-point slope triples the gain of step-to-step noise
 /// (now + (now - last) at the highest frequency a step resolves). The piston answers the surface

@@ -24,7 +24,7 @@
 // their reflection, 3-5 % over kh 0.5-2, in flume/waves/absorption.hpp). The correction is the
 // side's velocity at the end of the step, so eta and the target are those there: eta extrapolated
 // on its low-passed slope (SurfaceAhead, boundary.hpp; answering the surface read at the step's
-// start lagged a step and reflected up to 8.4 %, now at most 5.0 %, measured). The mean of eta_R (the
+// start lagged a step and reflected up to 8.4 %, now at most 5.3 %, measured). The mean of eta_R (the
 // set-down under the wave train, Longuet-Higgins & Stewart 1962) is removed by a low-pass over
 // ten periods first: absorbing it would pump water in and lift the flume's level.
 //

@@ -51,3 +51,8 @@ for name, lo, hi in (('generating', 0.0, 0.055), ('piston', 0.0, 0.09), ('none',
     print(f'{name}: ' + ', '.join(line) + f' (allowed {100 * lo:g}-{100 * hi:g} %)')
 sys.exit(0 if ok else 1)
 PY
+# the picture of the same (cases/verification/paddle_reflection.png is this one)
+/usr/bin/python3 "$src/tools/paddle_reflection.py" --depth 0.4 --gauges 1 2 3 --end 40 \
+    --series "generating side, broadband" "$work/generating.h5" --series "piston, broadband" "$work/piston.h5" \
+    --series "none (a wall)" "$work/none.h5" --theory "the filter's linear theory" 0.5:3.2,1.0:4.6,2.0:4.6 \
+    --out "$work/paddle_reflection.png"
