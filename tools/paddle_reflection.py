@@ -35,6 +35,12 @@ def frequency(kh, h):
     return math.sqrt(wa.G * kh / h * math.tanh(kh)) / (2 * math.pi)
 
 
+def reflection_of(t, eta, x, depth, t1, half_width=0.04):
+    """R(kh), as a function of kh, of the records eta (nt, ng) at gauges x over 0-t1."""
+    fr, Zi, Zr = wa.transient_split(t, eta, x, depth, t1)
+    return lambda kh: wa.energy_ratio(fr, Zi, Zr, frequency(kh, depth), half_width)
+
+
 def reflection(name, a):
     """R(kh) of one file, as a function of kh."""
     if not os.path.exists(name):
@@ -47,8 +53,7 @@ def reflection(name, a):
         fail(f'{name}: gauge index {max(a.gauges)} out of range (the file has {eta.shape[1]} gauges)')
     if t[-1] < a.end:
         fail(f'{name}: the record ends at {t[-1]:g} s, before --end {a.end:g} s')
-    fr, Zi, Zr = wa.transient_split(t, eta[:, a.gauges], x[a.gauges], a.depth, a.end)
-    return lambda kh: wa.energy_ratio(fr, Zi, Zr, frequency(kh, a.depth), a.half_width)
+    return reflection_of(t, eta[:, a.gauges], x[a.gauges], a.depth, a.end, a.half_width)
 
 
 def main():

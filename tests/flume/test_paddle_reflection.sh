@@ -32,20 +32,18 @@ run generating generating broadband
 run piston piston broadband
 run none generating none
 /usr/bin/python3 - "$work" "$src/tools" <<'PY'
-import math
 import sys
 sys.path.insert(0, sys.argv[2])
 import h5py
-import waves_analysis as wa
-h, ok = 0.4, True
+import paddle_reflection
+ok = True
 for name, lo, hi in (('generating', 0.0, 0.055), ('piston', 0.0, 0.09), ('none', 0.95, 1.05)):
     f = h5py.File(f'{sys.argv[1]}/{name}.h5', 'r')
     t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
-    fr, Zi, Zr = wa.transient_split(t, eta[:, 1:4], x[1:4], h, 40.0)
+    reflection = paddle_reflection.reflection_of(t, eta[:, 1:4], x[1:4], 0.4, 40.0)
     line = []
     for kh in (0.5, 0.96, 1.5, 2.0):
-        f0 = math.sqrt(9.81 * kh / h * math.tanh(kh)) / (2 * math.pi)
-        R = wa.energy_ratio(fr, Zi, Zr, f0, 0.04)
+        R = reflection(kh)
         ok &= lo <= R <= hi
         line.append(f'kh {kh}: {100 * R:.1f} %')
     print(f'{name}: ' + ', '.join(line) + f' (allowed {100 * lo:g}-{100 * hi:g} %)')
