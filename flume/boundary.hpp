@@ -134,8 +134,9 @@ std::unique_ptr<Boundary> make_wavemaker(SideFaces f, const Config& cfg);  // bo
 std::unique_ptr<waves::WaveTheory> make_wave_theory(const WaveMakerSpec& w, double g);
 std::unique_ptr<Boundary> make_piston(SideFaces f, const Config& cfg);  // boundary_piston.cpp
 /// The active absorber of a wave maker (flume.wave.absorption of `w`, the gauge in its first
-/// column): none for "none" (boundary_wavemaker.cpp; the piston uses it too).
-std::optional<waves::ActiveAbsorber> make_paddle_absorber(const WaveMakerSpec& w, double g);
+/// column): none for "none" (boundary_wavemaker.cpp; the piston uses it too). `step_end`: the
+/// side answers the surface at the step's end (the broadband filter's boosted fit, absorption.hpp).
+std::optional<waves::ActiveAbsorber> make_paddle_absorber(const WaveMakerSpec& w, double g, bool step_end);
 std::unique_ptr<Boundary> make_radiating(SideFaces f, const Config& cfg);  // boundary_radiating.cpp
 
 const char* side_name(Side s);

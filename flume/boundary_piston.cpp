@@ -46,7 +46,7 @@ class Piston final : public Boundary {
     stroke_ = spec_.stroke > 0 ? spec_.stroke : spec_.height / transfer;
     height_ = stroke_ * transfer;
     ramp_ = spec_.ramp_periods * spec_.period;
-    absorber_ = make_paddle_absorber(spec_, g);
+    absorber_ = make_paddle_absorber(spec_, g, false);  // a step behind: the gain-1 fit
     if (absorber_) {
       level_ = cfg.water_init.level;
       gauge_x_ = f.g->xc.front();

@@ -172,7 +172,7 @@ class WaveMaker final : public Boundary {
       const double k = theory_->wavenumber(), H = spec_.height, h = spec_.depth;
       set_down_ = -k * H * H / (8 * std::sinh(2 * k * h));
     }
-    absorber_ = make_paddle_absorber(spec_, g);
+    absorber_ = make_paddle_absorber(spec_, g, true);
     ahead_.smoothing = lead_smoothing(spec_.depth, g);
   }
 
@@ -399,12 +399,13 @@ class WaveMaker final : public Boundary {
 
 }  // namespace
 
-std::optional<waves::ActiveAbsorber> make_paddle_absorber(const WaveMakerSpec& w, double g) {
+std::optional<waves::ActiveAbsorber> make_paddle_absorber(const WaveMakerSpec& w, double g, bool step_end) {
   if (w.absorption == "none") return std::nullopt;
   waves::AbsorberSpec a;
   a.depth = w.depth;
   a.gravity = g;
   a.gauge_at_paddle = true;
+  a.boosted = step_end;
   a.kind = w.absorption == "shallow-water" ? waves::AbsorberKind::shallow_water : waves::AbsorberKind::broadband;
   return waves::ActiveAbsorber(a);
 }

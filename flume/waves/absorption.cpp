@@ -65,7 +65,10 @@ ActiveAbsorber::ActiveAbsorber(const AbsorberSpec& s) : spec_(s) {
     }
     case AbsorberKind::broadband:
       if (s.gauge_at_paddle) {
-        b1_ = kB1p, b2_ = kB2p, a1_ = kA1p, a2_ = kA2p;
+        if (s.boosted)
+          b1_ = kB1p, b2_ = kB2p, a1_ = kA1p, a2_ = kA2p;
+        else
+          b1_ = kB1u, b2_ = kB2u, a1_ = kA1u, a2_ = kA2u;
       } else {
         b1_ = kB1, b2_ = kB2, a1_ = kA1, a2_ = kA2;
       }

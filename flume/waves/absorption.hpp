@@ -27,13 +27,28 @@
 //   tuned:          G(s) = K / (1 + a tau s), K and a matching G* (magnitude and lag) at the design
 //                   frequency: exact absorption there, with the gauge at the paddle or not;
 //   broadband:      G(s) = sqrt(g/h) (1 + b1 tau s + b2 tau^2 s^2) / (1 + a1 tau s + a2 tau^2 s^2),
-//                   tau = sqrt(h / g), minimax fits of |R| over kh in [0.5, 2] with a DC and a
-//                   high-frequency gain of 1 (noise is not amplified beyond the shallow-water
-//                   absorber), one for each gauge:
-//                   far field:  b1 = 1.16194, a1 = 1.32131, b2 = a2 = 0.55752: |R| <= 3.2 % on
-//                               [0.5, 2] (3.0, 2.8, 3.2 % at kh = 0.5, 1, 2);
-//                   at the paddle (coefficients bounded by 2 in the fit): b1 = 0.35167, a1 = 0.49130,
-//                               b2 = a2 = 0.27842: |R| <= 4.6 % (3.2, 4.6, 4.6 %).
+//                   tau = sqrt(h / g), minimax fits of |R| over kh in [0.5, 2] (61 points) with a
+//                   DC gain of 1, one for each gauge:
+//                   far field (high-frequency gain b2 / a2 = 1: noise is not amplified beyond the
+//                               shallow-water absorber): b1 = 1.16194, a1 = 1.32131,
+//                               b2 = a2 = 0.55752: |R| <= 3.2 % on [0.5, 2] (3.0, 2.8, 3.2 % at
+//                               kh = 0.5, 1, 2);
+//                   at the paddle: b1 = 0.20816, a1 = 0.34348, a2 = 0.18434, b2 = 0.22121 (the
+//                               high-frequency gain held at 1.2, the poles' damping
+//                               a1 / (2 sqrt a2) at 0.40 or more, coefficients bounded by 2):
+//                               |R| <= 4.1 % (3.0, 4.1, 4.1 %), and |G| at most 1.2 sqrt(g/h) at
+//                               any frequency (`boosted`, the generating side's). The fit with
+//                               the gain held at 1 (b1 = 0.35167, a1 = 0.49130, b2 = a2 = 0.27842;
+//                               the piston's, whose loop is a step behind: with the boosted fit the
+//                               air above its kh 3 waves ran away at 8 s, as it did when the
+//                               piston answered the step's end) gives 4.6 % (3.2, 4.6, 4.6 %) in
+//                               theory, but in the flume (the released hump of test
+//                               flume_paddle_reflection, kh on a 0.05 grid) it reflects up to
+//                               5.2 % (at kh 1.05), and this one 4.7 %: the high-frequency gain
+//                               buys more than its theory says. Gains 1.1 / 1.15 gave 4.9 / 4.8 %;
+//                               a fit to a plant identified from those runs (the gain scaled by
+//                               1.036, a lead of 15 ms, half the evanescent term) did worse at
+//                               low kh (5.6 % at 0.85).
 //                   Either set used with the other gauge does worse (the far-field set at the
 //                   paddle: 2.5, 1.0, 13.7 %).
 // Filters are integrated in controllable canonical form (time in units of tau), e.g. for the biquad
@@ -56,7 +71,10 @@ struct AbsorberSpec {
   AbsorberKind kind = AbsorberKind::broadband;  //
   double design_period = 0;                     // T_d (s), for `tuned`
   bool gauge_at_paddle = true;                  // the measured eta includes the evanescent modes (c = 1)
-  double gravity = 9.81;                        // g (m/s^2)
+  /// broadband at the paddle: the fit with the high-frequency gain 1.2 (for a loop that answers the
+  /// surface at the step's end, the generating side) instead of 1 (a loop a step behind, the piston)
+  bool boosted = true;
+  double gravity = 9.81;  // g (m/s^2)
 };
 
 /// chi (s^2) of the evanescent elevation at a piston, eta = chi dU/dt, for angular frequency omega on
@@ -67,7 +85,8 @@ class ActiveAbsorber {
  public:
   // The broadband filters (see the top of this file): far-field gauge, gauge at the paddle.
   static constexpr double kB1 = 1.16194, kA1 = 1.32131, kA2 = 0.55752, kB2 = kA2;
-  static constexpr double kB1p = 0.35167, kA1p = 0.49130, kA2p = 0.27842, kB2p = kA2p;
+  static constexpr double kB1p = 0.20816, kA1p = 0.34348, kA2p = 0.18434, kB2p = 0.22121;
+  static constexpr double kB1u = 0.35167, kA1u = 0.49130, kA2u = 0.27842, kB2u = kA2u;  // gain 1 at the paddle
 
   /// Throws std::invalid_argument for a non-positive depth or gravity, or a tuned absorber without
   /// a positive design period.

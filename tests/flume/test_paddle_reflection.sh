@@ -8,13 +8,14 @@
 # right-going. Bin by bin over 0-40 s (waves_analysis.transient_split), the right-going energy over
 # the left-going one within 0.04 Hz of each kh is the wave maker's reflection there.
 # Checks (a wave maker of either kind, `generating` and `piston`, broadband absorber): the
-# generating side below 5.5 % at kh 0.5, 0.96, 1.5, 2.0 (measured 3.4 / 5.0 / 5.0 / 4.3 %: it
-# answers the surface extrapolated to the step's end, flume/boundary.hpp SurfaceAhead; the filter's
-# linear theory with the gauge at the paddle 3.2 / 4.6 / - / 4.6 % at kh 0.5 / 1 / 2,
-# flume/waves/absorption.hpp); the piston below 9 % (measured 4.6 / 8.0 / 7.5 / 3.3 %: it answers the
-# surface read at the step's start, a step behind the velocity it sets, since with the lead the air
-# above its kh 3 waves ran away); and, the method's own check, without absorption the generating
-# side reflects like a wall: within 5 % of 100 % (97-101 %).
+# generating side below 5 % at kh 0.5, 0.96, 1.5, 2.0 (measured 3.2 / 4.5 / 4.3 / 3.4 %: it
+# answers the surface extrapolated to the step's end, flume/boundary.hpp SurfaceAhead, through the
+# broadband filter's boosted fit; that filter's linear theory with the gauge at the paddle
+# 3.0 / 4.1 / - / 4.1 % at kh 0.5 / 1 / 2, flume/waves/absorption.hpp); the piston below 9 %
+# (measured 4.6 / 8.0 / 7.5 / 3.3 %: it answers the surface read at the step's start, a step behind
+# the velocity it sets, through the gain-1 fit, since with the lead or the boosted fit the air above
+# its kh 3 waves ran away); and, the method's own check, without absorption the generating side
+# reflects like a wall: within 5 % of 100 % (97-101 %).
 # usage: test_paddle_reflection.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -e
 bin=$1 src=$2 work=$3
@@ -37,7 +38,7 @@ sys.path.insert(0, sys.argv[2])
 import h5py
 import paddle_reflection
 ok = True
-for name, lo, hi in (('generating', 0.0, 0.055), ('piston', 0.0, 0.09), ('none', 0.95, 1.05)):
+for name, lo, hi in (('generating', 0.0, 0.05), ('piston', 0.0, 0.09), ('none', 0.95, 1.05)):
     f = h5py.File(f'{sys.argv[1]}/{name}.h5', 'r')
     t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
     reflection = paddle_reflection.reflection_of(t, eta[:, 1:4], x[1:4], 0.4, 40.0)
@@ -52,5 +53,5 @@ PY
 # the picture of the same (cases/verification/paddle_reflection.png is this one)
 /usr/bin/python3 "$src/tools/paddle_reflection.py" --depth 0.4 --gauges 1 2 3 --end 40 \
     --series "generating side, broadband" "$work/generating.h5" --series "piston, broadband" "$work/piston.h5" \
-    --series "none (a wall)" "$work/none.h5" --theory "the filter's linear theory" 0.5:3.2,1.0:4.6,2.0:4.6 \
+    --series "none (a wall)" "$work/none.h5" --theory "the generating side's filter, linear theory" 0.5:3.0,1.0:4.1,2.0:4.1 \
     --out "$work/paddle_reflection.png"

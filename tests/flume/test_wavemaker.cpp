@@ -193,9 +193,10 @@ TEST(ActiveAbsorber, EvanescentSumConverges) {
 // trapezoidal rules' frequency warping at omega dt = 0.031 and the
 // start-up transient are below it), also with a step that varies by +-30 % (2e-3). Figures (far
 // field / gauge at the paddle): the shallow-water absorber reflects 1.9 / 2.0, 5.9 / 6.6, 9.5 / 16.8 %;
-// the broadband filter made for the gauge 3.0 / 3.2, 2.8 / 4.6, 3.2 / 4.6 %, below the
-// shallow-water absorber at kh = 1 and 2 (above it at kh = 0.5), at most 3.25 / 4.7 % over kh in
-// [0.5, 2]; an absorber tuned to kh = 1 reflects nothing there (1e-3) with either gauge.
+// the broadband filter made for the gauge 3.0 / 3.0, 2.8 / 4.1, 3.2 / 4.1 %, below the
+// shallow-water absorber at kh = 1 and 2 (above it at kh = 0.5), at most
+// 3.25 / 4.2 % over kh in [0.5, 2]; an absorber tuned to kh = 1 reflects nothing there (1e-3) with
+// either gauge.
 TEST(ActiveAbsorber, ReflectionCoefficientsForLinearWaves) {
   const double h = 0.7, omega1 = std::sqrt(g * (1 / h) * std::tanh(1.0));  // kh = 1
   for (bool at_paddle : {false, true}) {
@@ -236,7 +237,34 @@ TEST(ActiveAbsorber, ReflectionCoefficientsForLinearWaves) {
     }
     std::printf("%s: worst |R| of the broadband filter over kh in [0.5, 2]: %.4f\n",
                 at_paddle ? "gauge at the paddle" : "far field", worst);
-    EXPECT_LT(worst, at_paddle ? 0.047 : 0.0325);
+    EXPECT_LT(worst, at_paddle ? 0.042 : 0.0325);
+  }
+  // At the paddle, the boosted fit (the generating side's) against the gain-1 fit (the piston's):
+  // 4.1 against 4.6 % at worst over kh in [0.5, 2], |G| / sqrt(g/h) at most 1.2 against 1 at any
+  // frequency (the price: high-frequency noise amplified 1.2 times), both 1 at DC.
+  {
+    const ActiveAbsorber boosted({.depth = h, .kind = AbsorberKind::broadband, .boosted = true});
+    const ActiveAbsorber unity({.depth = h, .kind = AbsorberKind::broadband, .boosted = false});
+    const double K = std::sqrt(g / h);
+    double worst_b = 0, worst_u = 0, peak_b = 0, peak_u = 0;
+    for (int i = 0; i <= 60; ++i) {
+      const double kh = 0.5 + 1.5 * i / 60, omega = std::sqrt(g * (kh / h) * std::tanh(kh));
+      worst_b = std::max(worst_b, std::abs(boosted.reflection(omega)));
+      worst_u = std::max(worst_u, std::abs(unity.reflection(omega)));
+    }
+    for (int i = 0; i <= 600; ++i) {  // omega sqrt(h/g) from 1e-2 to 1e4
+      const double omega = K * std::pow(10.0, -2 + 6.0 * i / 600);
+      peak_b = std::max(peak_b, std::abs(boosted.gain(omega)) / K);
+      peak_u = std::max(peak_u, std::abs(unity.gain(omega)) / K);
+    }
+    std::printf("at the paddle: worst |R| boosted %.4f, gain 1 %.4f; largest |G| / sqrt(g/h) %.4f, %.4f\n", worst_b,
+                worst_u, peak_b, peak_u);
+    EXPECT_LT(worst_b, 0.042);
+    EXPECT_LT(worst_u, 0.047);
+    EXPECT_GT(worst_u, worst_b + 0.003);
+    EXPECT_NEAR(peak_b, 1.2, 2e-3);
+    EXPECT_NEAR(peak_u, 1.0, 1e-3);
+    EXPECT_NEAR(std::abs(boosted.gain(1e-6 * K)) / K, 1.0, 1e-5);
   }
   // In shallow water the shallow-water and broadband absorbers tend to the exact sqrt(g/h) (kh = 0.05).
   const double om = std::sqrt(g * (0.05 / h) * std::tanh(0.05));
