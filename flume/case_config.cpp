@@ -142,6 +142,7 @@ Config config_from_case(const cosim::Case& c) {
   n.dt_initial = c.real("flume.time.dt_initial");
   n.dt_max = c.real("flume.time.dt_max");
   n.dt_growth = c.real("flume.time.dt_growth");
+  n.dt_hold = c.real("flume.time.dt_hold");
   n.dt_fixed = c.real("flume.time.dt");
   n.dt_min = c.real("flume.time.dt_min");
   n.poisson_solver = c.text("flume.solver.poisson");

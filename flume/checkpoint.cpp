@@ -35,6 +35,8 @@ void Flume::checkpoint(cosim::Archive& a) {
   // solve from p alone, as after a re-cut
   if (a.writing() || a.has("p_last")) a.io("p_last", f_.p_last);
   a.io("t", t_), a.io("dt_prev", dt_prev_), a.io("next_stop", next_stop_), a.io("first", first_);
+  // flume.time.dt_hold's window (absent in older checkpoints: the window starts empty)
+  if (a.writing() || a.has("hold_t")) a.io("hold_t", hold_t_), a.io("hold_limit", hold_limit_);
   a.io("inflow_total", inflow_total_), a.io("source_total", source_total_);
   a.io("divergence_total", divergence_total_), a.io("overtopping_total", overtopping_total_);
   a.io("caisson_velocity", caisson_vel_), a.io("caisson_acceleration", caisson_acc_);

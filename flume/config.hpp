@@ -114,6 +114,7 @@ struct Numerics {
   double dt_initial = 1e-4;    // s, first step
   double dt_max = 0.01;        // s
   double dt_growth = 1.1;      // largest ratio of one step to the previous
+  double dt_hold = 0;          // s; the step held at the lower envelope of its limits over this long (0: off)
   double dt_fixed = 0.0;       // s; > 0: fixed step, refused if above a stability limit
   double dt_min = 1e-6;        // s; an adaptive dt below this stops the run (a runaway, not a flow)
   double poisson_tol = 1e-10;  // relative residual of the pressure solve

@@ -19,8 +19,8 @@ namespace flume {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Limits besides the terms' own, in the order they follow the terms in limit_names().
-enum ExtraLimit { kMaxDt = 0, kGrowth, kInitial, kStop, kFixed, kExtraCount };
-const char* kExtraNames[kExtraCount] = {"max dt", "growth", "initial dt", "output time", "fixed dt"};
+enum ExtraLimit { kMaxDt = 0, kGrowth, kInitial, kStop, kFixed, kHold, kExtraCount };
+const char* kExtraNames[kExtraCount] = {"max dt", "growth", "initial dt", "output time", "fixed dt", "hold"};
 }  // namespace
 
 // The solids cut into the apertures, the porous zones and the caisson (cut_geometry).
@@ -375,6 +375,7 @@ struct Flume::SavedState {
   Fields f;
   double t = 0, dt_prev = 0, next_stop = 0;
   bool first = true;
+  std::vector<double> hold_t, hold_limit;
   double inflow_total = 0, source_total = 0, divergence_total = 0, overtopping_total = 0;
   std::array<double, 3> caisson_vel{}, caisson_acc{}, wall_vel{};
   double caisson_t0 = 0;
@@ -399,6 +400,7 @@ void Flume::save_state() {
   SavedState& s = *saved_;
   s.f = f_;
   s.t = t_, s.dt_prev = dt_prev_, s.next_stop = next_stop_, s.first = first_;
+  s.hold_t = hold_t_, s.hold_limit = hold_limit_;
   s.inflow_total = inflow_total_, s.source_total = source_total_, s.divergence_total = divergence_total_;
   s.overtopping_total = overtopping_total_;
   s.caisson_vel = caisson_vel_, s.caisson_acc = caisson_acc_, s.caisson_t0 = caisson_t0_, s.wall_vel = wall_vel_;
@@ -417,6 +419,7 @@ void Flume::restore_state() {
   source_at_recut_ = s.cut.source_at, last_recut_ = s.cut.last;
   f_ = s.f;
   t_ = s.t, dt_prev_ = s.dt_prev, next_stop_ = s.next_stop, first_ = s.first;
+  hold_t_ = s.hold_t, hold_limit_ = s.hold_limit;
   inflow_total_ = s.inflow_total, source_total_ = s.source_total, divergence_total_ = s.divergence_total;
   overtopping_total_ = s.overtopping_total;
   caisson_vel_ = s.caisson_vel, caisson_acc_ = s.caisson_acc, caisson_t0_ = s.caisson_t0, wall_vel_ = s.wall_vel;
@@ -481,6 +484,42 @@ std::vector<double> Flume::stability_limits() const {
   return lim;
 }
 
+// flume.time.dt_hold. Why: the surface steps as symplectic Euler does (VOF with u^n, then the
+// pressure of the new surface), which keeps a modified energy E_h = E - omega^2 h x v of an
+// oscillator for a fixed step h; a step that changes by dh changes it by -omega^2 dh x v. Where
+// the step follows the air's speed over a standing wave, it swings at twice the wave's frequency,
+// in phase with x v, and the wave grows: measured in a 12 m tank against a wall (airy H 0.01 m,
+// T 1.5 s, 0.02 x 0.01 m cells) the step swung 17 % at 2 omega and the incident wave grew 5 % over
+// 8.8 m; with the step fixed at 0.0135 or 0.009 s, or held here, it keeps its height (README).
+// The envelope: the 10 % quantile of the smallest limit over the window, each step weighted by
+// its length (a spike of short steps weighs little, the trough of a wave cycle does).
+double Flume::held_step(double t, double limit) {
+  const double window = cfg_.numerics.dt_hold;
+  hold_t_.push_back(t);
+  hold_limit_.push_back(limit);
+  std::size_t drop = 0;
+  while (drop + 1 < hold_t_.size() && hold_t_[drop] < t - window) ++drop;
+  if (drop > 0) {
+    hold_t_.erase(hold_t_.begin(), hold_t_.begin() + long(drop));
+    hold_limit_.erase(hold_limit_.begin(), hold_limit_.begin() + long(drop));
+  }
+  const std::size_t m = hold_t_.size();
+  if (m < 2) return limit;
+  // weights: each step's length; the newest weighs as the one before it
+  std::vector<std::pair<double, double>> w(m);
+  for (std::size_t k = 0; k + 1 < m; ++k) w[k] = {hold_limit_[k], hold_t_[k + 1] - hold_t_[k]};
+  w[m - 1] = {hold_limit_[m - 1], w[m - 2].second};
+  double total = 0;
+  for (const auto& e : w) total += e.second;
+  std::sort(w.begin(), w.end());
+  double acc = 0;
+  for (const auto& e : w) {
+    acc += e.second;
+    if (acc >= 0.1 * total) return e.first;
+  }
+  return w.back().first;
+}
+
 double Flume::limit_dt() {
   const Numerics& n = cfg_.numerics;
   std::vector<double> lim = stability_limits();
@@ -499,11 +538,17 @@ double Flume::limit_dt() {
     which = int(nt) + kFixed;
   } else {
     lim.push_back(n.dt_max);
+    // the limits the step would follow (stability and dt_max): the hold's record
+    const double follow = *std::min_element(lim.begin(), lim.end());
     lim.push_back(first_ ? kInf : n.dt_growth * dt_prev_);
     lim.push_back(first_ ? n.dt_initial : kInf);
     const auto it = std::min_element(lim.begin(), lim.end());
     dt = *it;
     which = int(it - lim.begin());
+    if (n.dt_hold > 0) {
+      const double held = held_step(t_, follow);
+      if (held < dt) dt = held, which = int(nt) + kHold;
+    }
   }
   if (!(dt > 0) || !std::isfinite(dt)) throw cosim::RunError("no stable time step at t = " + std::to_string(t_) + " s");
   if (n.dt_fixed <= 0 && dt < n.dt_min) {

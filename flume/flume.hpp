@@ -267,8 +267,11 @@ class Flume {
   // cells whose 3 x 3 neighbourhood is open: the density filter's fast path (built with it only)
   std::vector<unsigned char> filter_plain_;
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
-  mutable double courant_rate_ = -1;        // courant(1.0) of the current velocities; < 0: not yet scanned
-  mutable double courant_limit_rate_ = -1;  // courant_limit_rate(), the same way
+  // flume.time.dt_hold: the start times and smallest limits of the steps in the window, oldest first
+  std::vector<double> hold_t_, hold_limit_;
+  double held_step(double t, double limit);  // the window's lower envelope, this step's limit added
+  mutable double courant_rate_ = -1;         // courant(1.0) of the current velocities; < 0: not yet scanned
+  mutable double courant_limit_rate_ = -1;   // courant_limit_rate(), the same way
   bool first_ = true;
   StepLog log_;
   struct SavedState;

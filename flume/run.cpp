@@ -305,9 +305,12 @@ template <class OneStep, class Log, class Save, class Restore, class State>
 void run_windows(const std::string& segment, const cosim::Case& c, Flume& fl, Output& output, OneStep&& one_step,
                  double eps, Log&& log, Save&& save, Restore&& restore, State&& run_state, cosim::Archive* resume,
                  const std::string& checkpoints) {
+  const Numerics& n = fl.config().numerics;
+  if (n.dt_hold > 0)
+    c.fail("flume.time.dt_hold",
+           "holds the step of a flume run alone; a coupled run's windows do not use it (allowed here: 0)");
   const coupler::Endpoint::Settings settings = coupler::settings_from_case(c);
   coupler::Endpoint ep(segment, coupler::Side::Flume);
-  const Numerics& n = fl.config().numerics;
   double last_window = 0;  // 0 before the first
   // The window the flume proposes: its stable step now, as limit_dt would take it, grown from the
   // last window (not from its last step, which an output time may have cut short).

@@ -33,6 +33,12 @@ void declare_flume_keys(Schema& s) {
   s.real("flume.time.dt_max", 0.01, "s", Range::positive(), "Largest time step (adaptive dt).");
   s.real("flume.time.dt_growth", 1.1, "-", Range::closed(1.0, 2.0),
          "Largest ratio of a time step to the one before (adaptive dt).");
+  s.real("flume.time.dt_hold", 0.0, "s", Range::non_negative(),
+         "Hold the adaptive step at the lower envelope of its limits over the last dt_hold seconds (the "
+         "time-weighted 10 % quantile of the smallest limit), so that it does not follow the phase of the waves: "
+         "a step that swings at twice a standing wave's frequency pumps it up (README: the time step and "
+         "standing waves). About a wave period where the step is near its limits and the waves stand (a "
+         "reflecting wall or caisson, sloshing); 0: off.");
   s.real("flume.time.dt_min", 1e-6, "s", Range::positive(),
          "An adaptive time step below this stops the run with the place of the fastest face (a runaway).");
   s.real("flume.time.dt", 0.0, "s", Range::non_negative(),

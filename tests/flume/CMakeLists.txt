@@ -147,6 +147,11 @@ set_tests_properties(flume_radiating PROPERTIES LABELS quick TIMEOUT 300)
 add_test(NAME flume_paddle_reflection COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_paddle_reflection.sh
          ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paddle_reflection)
 set_tests_properties(flume_paddle_reflection PROPERTIES LABELS quick TIMEOUT 600)
+# A partial standing wave in front of a wall keeps its heights with the step held (two 40 s runs,
+# about 1.5 min).
+add_test(NAME flume_standing_wave COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_standing_wave.sh ${CMAKE_BINARY_DIR}/bin
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/standing_wave)
+set_tests_properties(flume_standing_wave PROPERTIES LABELS verification TIMEOUT 900)
 # The same over kh 0.5 / 1.5 / 2.0 with linear waves (45 s each, about 1.5 min).
 add_test(NAME flume_radiating_kh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_radiating.sh ${CMAKE_BINARY_DIR}/bin
          ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/radiating_kh 2.6394553 1.0888545 0.9137253)

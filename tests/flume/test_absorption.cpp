@@ -4,19 +4,21 @@
 // gauges stays near the target: its height, split from the left-going one by least squares over
 // the gauges 3.01, 3.27, 3.71 m (Mansard & Funke 1980) in the steady window 14-20 s, within 3 % of
 // H (the broadband filter reflects up to 4.6 % over kh 0.5-2 in linear theory, flume/waves/
-// absorption.hpp: here kh = 0.96; measured directly 5.0 %, test flume_paddle_reflection);
-// measured +1.3 %. This bounds the
-// reflection from below only (the re-reflection's phase is unknown), and the split in this
-// near-standing wave is biased (the left-going wave 1-30 % above the right-going one; README): the
+// absorption.hpp: here kh = 0.96; measured directly 4.5 %, test flume_paddle_reflection);
+// measured -1.3 % with the case's step held over a period (flume.time.dt_hold = 1.5 s; +1.4 %
+// with the step following its limits, which swing with the standing wave's phase and pump it:
+// README, the time step and standing waves). This bounds the reflection from below only (the
+// re-reflection's phase is unknown), and the split in this steep near-standing wave is biased (the
+// left-going wave 5 % above the right-going one with the step held, 11 % without; README): the
 // reflection itself is flume_paddle_reflection's. Without absorption the same tank re-reflects and
-// resonates: the right-going height comes out 1.47 times the target (0.118 m), which the test
+// resonates: the right-going height comes out 1.39 times the target (0.111 m), which the test
 // checks too (above 1.1 H): the absorber is what makes the difference. The surface at the first
 // gauge stays bounded: the largest |eta| below 1.5 H (a standing wave's antinode reaches H plus its
-// second harmonic; measured 0.100 m = 1.25 H, and 0.118 m = 1.48 H without absorption).
+// second harmonic; measured 0.091 m = 1.14 H, and 0.111 m = 1.39 H without absorption).
 // The piston the same way (flume.boundary.left = "piston", H 0.02 m: H/h 0.05, a first-order
 // paddle's limit), its target the progressive wave of Biesel's height in phase with the paddle's
 // velocity and the evanescent modes' elevation at the paddle (flume/boundary_piston.cpp): the
-// right-going height within 3 % of H (measured -1.3 %); without absorption +41 %
+// right-going height within 3 % of H (measured -2.5 %); without absorption +42 %
 // (the test: above 1.2 H).
 #include <gtest/gtest.h>
 

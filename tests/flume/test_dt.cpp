@@ -168,3 +168,67 @@ TEST(TimeStep, AirFacesHaveTheirOwnCourantLimit) {
   EXPECT_GT(by_air, 10);
   EXPECT_LT(by_air, limited);  // the water set the others
 }
+
+// flume.time.dt_hold (flume.cpp, Flume::held_step): the step held at the lower envelope of its
+// limits over the window. A 6 m tank against a wall (standing_wave.toml shortened, airy H 0.01 m,
+// T 1.5 s), 15 s: the standing wave stands from ~7 s, and the air above it swings the Courant step
+// at twice the wave's frequency. Checked: every step at or below every stability limit of its
+// start (the hold only shortens steps); the hold sets steps (its name in the log); over 10-15 s the
+// step's swing at 2 omega (a least-squares fit, the steps cut to land on output times left out)
+// held is at most half of what it is free (measured 2.8 % against 13.6 %; in the 12 m tank 0.4
+// against 17 %: README, the time step and standing waves).
+TEST(TimeStep, HeldStepStaysBelowItsLimitsAndSwingsLess) {
+  auto swing = [](double hold, int* held_steps) {
+    Config cfg = test::case_config("cases/verification/standing_wave.toml",
+                                   {"flume.grid.x=[[0.0, 6.0, 0.02]]", "flume.probe=[{x = 1.0}]"});
+    cfg.numerics.dt_hold = hold;
+    Flume fl(cfg);
+    const Flume& cf = fl;
+    std::vector<double> ts, dts;
+    int by_hold = 0;
+    while (cf.time() < 15.0 - 1e-9) {
+      const std::vector<double> lim = cf.stability_limits();
+      fl.step();
+      const StepLog& s = cf.last();
+      for (std::size_t k = 0; k < lim.size(); ++k)
+        EXPECT_LE(s.dt, lim[k] * (1 + 1e-12)) << cf.limit_names()[k] << " at t = " << s.t;
+      const std::string& by = cf.limit_names()[std::size_t(s.limit)];
+      by_hold += by == "hold";
+      if (s.t > 10.0 && by != "output time") ts.push_back(s.t), dts.push_back(s.dt);
+    }
+    // dt ~ c0 + c1 cos(2 w t) + c2 sin(2 w t): normal equations
+    const double w2 = 2 * (2 * M_PI / 1.5);
+    double A[3][3] = {}, b[3] = {};
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      const double r[3] = {1.0, std::cos(w2 * ts[k]), std::sin(w2 * ts[k])};
+      for (int i = 0; i < 3; ++i) {
+        b[i] += r[i] * dts[k];
+        for (int j = 0; j < 3; ++j) A[i][j] += r[i] * r[j];
+      }
+    }
+    for (int i = 0; i < 3; ++i)  // Gauss elimination (A is well conditioned over 7 periods)
+      for (int r = i + 1; r < 3; ++r) {
+        const double f = A[r][i] / A[i][i];
+        for (int j = i; j < 3; ++j) A[r][j] -= f * A[i][j];
+        b[r] -= f * b[i];
+      }
+    double c[3];
+    for (int i = 2; i >= 0; --i) {
+      c[i] = b[i];
+      for (int j = i + 1; j < 3; ++j) c[i] -= A[i][j] * c[j];
+      c[i] /= A[i][i];
+    }
+    const double rel = std::hypot(c[1], c[2]) / c[0];
+    *held_steps = by_hold;
+    std::printf(
+        "dt_hold %.2g s: %zu steps over 10-15 s, dt mean %.5f s, swing at 2 omega %.1f %%, %d steps set by "
+        "the hold\n",
+        hold, ts.size(), c[0], 100 * rel, by_hold);
+    return rel;
+  };
+  int held = 0, free_held = 0;
+  const double s_held = swing(1.5, &held), s_free = swing(0.0, &free_held);
+  EXPECT_GT(held, 50);
+  EXPECT_EQ(free_held, 0);
+  EXPECT_LT(s_held, 0.5 * s_free);
+}
