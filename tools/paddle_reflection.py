@@ -17,7 +17,6 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -43,12 +42,10 @@ def reflection_of(t, eta, x, depth, t1, half_width=0.04):
 
 def reflection(name, a):
     """R(kh) of one file, as a function of kh."""
-    if not os.path.exists(name):
-        fail(f'{name}: no such file')
-    with h5py.File(name, 'r') as f:
-        if '/probes/eta' not in f:
-            fail(f'{name}: no /probes/eta (a flume.h5 with gauges)')
-        t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
+    try:
+        t, eta, x = wa.gauge_records(name)
+    except ValueError as e:
+        fail(str(e))
     if max(a.gauges) >= eta.shape[1]:
         fail(f'{name}: gauge index {max(a.gauges)} out of range (the file has {eta.shape[1]} gauges)')
     if t[-1] < a.end:

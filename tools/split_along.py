@@ -16,7 +16,6 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -30,12 +29,10 @@ def fail(message):
 
 def along(name, period, depth, window, group):
     """(x centres, right-going heights, left-going heights) of one file's gauge groups."""
-    if not os.path.exists(name):
-        fail(f'{name}: no such file')
-    with h5py.File(name, 'r') as f:
-        if '/probes/eta' not in f:
-            fail(f'{name}: no /probes/eta (a flume.h5 with gauges)')
-        t, eta, x = f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
+    try:
+        t, eta, x = wa.gauge_records(name)
+    except ValueError as e:
+        fail(str(e))
     t0, t1 = window if window else (t[-1] - 10.0, t[-1])
     m = (t >= t0) & (t <= t1)
     if m.sum() < 10 or t1 - t0 < period:

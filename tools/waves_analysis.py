@@ -216,6 +216,18 @@ def energy_ratio(f, Zi, Zr, f0, half_width):
     return float(math.sqrt(np.sum(np.abs(Zi[sel]) ** 2) / np.sum(np.abs(Zr[sel]) ** 2)))
 
 
+def gauge_records(name):
+    """(t, eta (nt, ng), x) of a flume.h5's gauges; ValueError naming the file when it has none."""
+    import os
+    import h5py
+    if not os.path.exists(name):
+        raise ValueError(f'{name}: no such file')
+    with h5py.File(name, 'r') as f:
+        if '/probes/eta' not in f:
+            raise ValueError(f'{name}: no /probes/eta (a flume.h5 with gauges)')
+        return f['/probes/time'][:], f['/probes/eta'][:], f['/probes/x'][:]
+
+
 def finish_figure(fig, ax, title, out, legend_loc='best'):
     """The tools' figures of one axis: grid, legend, title, saved at 120 dpi to out (and said)."""
     ax.grid(alpha=0.3)
