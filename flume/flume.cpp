@@ -506,7 +506,8 @@ double Flume::held_step(double t, double limit) {
   const std::size_t m = hold_t_.size();
   if (m < 2) return limit;
   // weights: each step's length; the newest weighs as the one before it
-  std::vector<std::pair<double, double>> w(m);
+  auto& w = hold_sorted_;  // reused: no allocation a step
+  w.resize(m);
   for (std::size_t k = 0; k + 1 < m; ++k) w[k] = {hold_limit_[k], hold_t_[k + 1] - hold_t_[k]};
   w[m - 1] = {hold_limit_[m - 1], w[m - 2].second};
   double total = 0;

@@ -15,6 +15,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "boundary.hpp"
@@ -269,9 +270,10 @@ class Flume {
   double t_ = 0, dt_prev_ = 0, next_stop_ = -1;
   // flume.time.dt_hold: the start times and smallest limits of the steps in the window, oldest first
   std::vector<double> hold_t_, hold_limit_;
-  double held_step(double t, double limit);  // the window's lower envelope, this step's limit added
-  mutable double courant_rate_ = -1;         // courant(1.0) of the current velocities; < 0: not yet scanned
-  mutable double courant_limit_rate_ = -1;   // courant_limit_rate(), the same way
+  std::vector<std::pair<double, double>> hold_sorted_;  // held_step's scratch: (limit, weight)
+  double held_step(double t, double limit);             // the window's lower envelope, this step's limit added
+  mutable double courant_rate_ = -1;                    // courant(1.0) of the current velocities; < 0: not yet scanned
+  mutable double courant_limit_rate_ = -1;              // courant_limit_rate(), the same way
   bool first_ = true;
   StepLog log_;
   struct SavedState;
