@@ -64,22 +64,16 @@ inline double polar_moment(double a, double b, double n) {
   return c * (a * b * b * b + a * a * a * b);
 }
 
-/// Radius of the bounding circle, the largest |p| over the surface: max(a, b) for n = 2 only;
-/// for n > 2 the corners reach beyond (a square of n = 4: 2^(1/4) a), up to sqrt(a^2 + b^2).
-/// By 720 samples of the first quadrant and a golden-section refinement (once per particle).
+/// Radius of the bounding circle, the largest |p| over the surface: max(a, b) for n = 2; for
+/// n > 2 the corners reach beyond (a square of n = 4: 2^(1/4) a), up to sqrt(a^2 + b^2). In
+/// closed form: with u = cos^2 phi, r^-n = u^(n/2) / a^n + (1 - u)^(n/2) / b^n is convex in u, and
+/// its stationary point gives r_max = (a^m + b^m)^(1/m), m = 2n / (n - 2) (n = 4: m = 4),
+/// evaluated as M (1 + (min / M)^m)^(1/m), M = max(a, b), which tends to M as n -> 2.
 inline double bounding_radius(double a, double b, double n) {
-  auto r = [&](double t) { return std::pow(std::pow(std::cos(t) / a, n) + std::pow(std::sin(t) / b, n), -1.0 / n); };
-  const int m = 720;
-  double best = 0.0, r_best = 0.0;
-  for (int k = 0; k <= m; ++k)
-    if (const double t = 0.5 * std::numbers::pi * k / m, v = r(t); v > r_best) r_best = v, best = t;
-  const double w = 0.5 * std::numbers::pi / m, q = 0.5 * (std::sqrt(5.0) - 1.0);
-  double lo = std::max(0.0, best - w), hi = std::min(0.5 * std::numbers::pi, best + w);
-  for (int it = 0; it < 60; ++it) {
-    const double x1 = hi - q * (hi - lo), x2 = lo + q * (hi - lo);
-    (r(x1) > r(x2) ? hi : lo) = r(x1) > r(x2) ? x2 : x1;
-  }
-  return std::max({r_best, r(0.5 * (lo + hi)), a, b}) * (1.0 + 1e-12);
+  const double M = std::max(a, b);
+  if (!(n > 2.0)) return M * (1.0 + 1e-12);
+  const double m = 2.0 * n / (n - 2.0);
+  return M * std::pow(1.0 + std::pow(std::min(a, b) / M, m), 1.0 / m) * (1.0 + 1e-12);
 }
 
 /// Exponent classes with a fast path in integer powers: 2 (an ellipse), 4; 0 is any n (std::pow).

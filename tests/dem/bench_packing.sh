@@ -33,15 +33,7 @@ for N in $SIZES; do
   report dem "$N" "$WALL" "$USR" "$SYS" "$LOAD" "$CHECKS"
   [ -z "$LMP" ] && continue
   # the same discs as a LAMMPS data file (atom_style sphere: id type diameter density x y z)
-  /usr/bin/python3 - "$CSV" "$WORK/box$N.data" "$W" <<'PY'
-import sys
-rows = [l.strip().split(',') for l in open(sys.argv[1]) if l[0].isdigit()]
-with open(sys.argv[2], 'w') as f:
-    f.write(f'packing benchmark\n\n{len(rows)} atoms\n1 atom types\n\n0 {sys.argv[3]} xlo xhi\n-0.1 10.0 ylo yhi\n'
-            '-0.05 0.05 zlo zhi\n\nAtoms # sphere\n\n')
-    for i, x, y, d in rows:
-        f.write(f'{i} 1 {d} 2650 {x} {y} 0\n')
-PY
+  /usr/bin/python3 "$SRC/tools/dem_lammps_data.py" "$CSV" "$WORK/box$N.data" "$W"
   LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
   (cd "$WORK" && /usr/bin/time -f "%e %U %S" -o "$WORK/time" "$LMP" -in "$HERE/lammps_packing.in" \
       -var data "box$N.data" -var width "$W" -var steps "$STEPS" -log none -screen none)

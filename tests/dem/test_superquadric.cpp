@@ -63,6 +63,21 @@ TEST(Superquadric, AreaAndInertiaMatchReferences) {
   EXPECT_NEAR(s.particles.radius[i], r_max, 1e-9 * a);
   EXPECT_NEAR(sq::bounding_radius(a, a, 4.0), std::pow(2.0, 0.25) * a, 1e-11 * a);  // a square's corner
   EXPECT_NEAR(sq::bounding_radius(a, b, 2.0), a, 1e-11 * a);                        // an ellipse: max(a, b)
+  // the closed form against dense sampling over the exponents and aspects accepted from input
+  for (double n : {2.0, 2.05, 2.5, 3.3, 4.0, 8.0, 20.0})
+    for (double q : {1.0, 0.7, 0.3, 0.1}) {
+      const double A = 0.01, B = q * A;
+      double r = 0;
+      for (int k = 0; k <= 200000; ++k) {
+        double x, y;
+        const double t = 0.5 * kPi * k / 200000;
+        sq::surface<0>({A, B, n}, std::cos(t), std::sin(t), x, y);
+        r = std::max(r, std::hypot(x, y));
+      }
+      const double rb = sq::bounding_radius(A, B, n);
+      EXPECT_GE(rb, r) << "n " << n << ", b/a " << q;
+      EXPECT_NEAR(rb, r, 1e-9 * A) << "n " << n << ", b/a " << q;
+    }
 }
 
 TEST(Superquadric, SupportPointIsOnTheSurfaceWithThatNormal) {
