@@ -77,10 +77,26 @@ double free_energy_per_stone(const Simulation& sim) {
   return free > 0 ? e / double(free) : 0.0;
 }
 
+/// The largest kinetic energy (J) of a free stone: a mean over the stones hides one that starts to
+/// roll (on the paper's mound, one stone at 640 times the mean's threshold).
+double largest_free_energy(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0.0 || p.body[i] >= 0) continue;
+    double k = 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    if (p.inv_inertia[i] > 0) k += 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+    e = std::max(e, k);
+  }
+  return e;
+}
+
 /// Step until the kinetic energy per free stone, averaged over a window of `hold` seconds (one
 /// value per 1 ms of simulated time; hold 0: one value), is below `threshold` and `also()` holds
 /// at the window's end, after a minimum of `min_time`, or `max_time` passed; `every_ms()` runs
-/// once per 1 ms. Returns the time run; `rested` says whether it got there.
+/// once per 1 ms. Returns the time run; `rested` says whether it got there. With `each_stone`,
+/// every free stone's own kinetic energy must stay below `threshold` at every value of the window
+/// instead (the largest, not the mean: at rest stone by stone).
 /// With `damping` beta > 0 every free velocity (stones, bodies and their members) is divided by
 /// 1 + beta dt after each step: viscous damping -beta m v, which leaves the equilibrium as it is.
 /// With `still_water` the caisson's panels carry the still-water pressure where it is, set before each step.
@@ -89,6 +105,7 @@ struct SettleHooks {
   std::function<bool()> also;
   double damping = 0;
   bool still_water = false;
+  bool each_stone = false;
 };
 
 /// One step; with still water on the panels, their pressures first, where the caisson is now.
@@ -103,7 +120,7 @@ void step_once(Simulation& sim, bool still_water) {
 
 double settle(Simulation& sim, double threshold, double min_time, double max_time, double hold, bool& rested,
               const SettleHooks& hooks = {}) {
-  const auto& [every_ms, also, damping, still_water] = hooks;
+  const auto& [every_ms, also, damping, still_water, each_stone] = hooks;
   const double t0 = sim.time(), dt = sim.dt();
   const long every = std::max(1L, std::lround(1e-3 / dt));
   const long window = std::max(1L, std::lround(hold / 1e-3));
@@ -124,9 +141,11 @@ double settle(Simulation& sim, double threshold, double min_time, double max_tim
     const double t = sim.time() - t0;
     rested = false;
     if (t >= max_time) return t;
-    sum += free_energy_per_stone(sim), ++count;
+    const double e = each_stone ? largest_free_energy(sim) : free_energy_per_stone(sim);
+    sum = each_stone ? std::max(sum, e) : sum + e, ++count;
     if (count < window) continue;
-    if (t >= min_time && sum / double(count) < threshold && (!also || also())) return rested = true, t;
+    const double energy = each_stone ? sum : sum / double(count);
+    if (t >= min_time && energy < threshold && (!also || also())) return rested = true, t;
     sum = 0, count = 0;
   }
 }
@@ -137,6 +156,8 @@ double settle(Simulation& sim, double threshold, double min_time, double max_tim
 constexpr double kDepositFactor = 10.0, kHold = 0.05;
 /// After the damped settling, the pack runs this long without the damping and must still be at rest.
 constexpr double kCheck = 0.1;
+/// Every stone at rest: over kCheck seconds undamped no free stone moves farther than this x d50.
+constexpr double kCreep = 2e-3;
 
 /// The caisson's base on the highest bounding circle of the stones under it.
 void place_caisson(Scene& t, const PackSpec& sp, PackResult& res, const std::function<void(const std::string&)>& log) {
@@ -178,6 +199,47 @@ Scene scene_now(const Simulation& sim) {
   return s;
 }
 
+/// 3b. Every stone at rest, not only the mound on average: one stone can rock on its rounded
+/// corners like a rocking chair (no rolling resistance damps it; in the small test mound one rocked
+/// 0.07 rad with a period of 0.2 s for seconds) or creep at its friction limit while the mean
+/// energy is far below the threshold. Rounds of: damped (sp.damping) until every free stone's
+/// energy stays below the threshold for kHold, then kCheck seconds undamped, in which no free stone
+/// may move farther than kCreep d50; for at most sp.max_time (a stage of its own). Viscous damping
+/// leaves the equilibria as they are; it only ends the motion about them.
+void settle_stones(Simulation& sim, const PackSpec& sp, PackResult& res,
+                   const std::function<void(const std::string&)>& log) {
+  const Particles& q = sim.particles();
+  double spent = 0;
+  for (int round = 1; spent < sp.max_time; ++round) {
+    const std::vector<double> x = q.x, y = q.y;
+    const long steps = std::lround(kCheck / sim.dt());
+    for (long n = 0; n < steps; ++n) sim.step();
+    spent += double(steps) * sim.dt();
+    double moved = 0;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.inv_mass[i] > 0 && q.body[i] < 0)
+        if (const double d = std::hypot(q.x[i] - x[i], q.y[i] - y[i]); d > moved) moved = d, worst = i;
+    res.at_rest = moved < kCreep * sp.d50;
+    if (res.at_rest) {
+      res.settle_time += spent;
+      log(fmt::format("pack: every stone at rest: none moved more than {:.3g} mm in {} s undamped (allowed {:.3g})",
+                      1e3 * moved, kCheck, 1e3 * kCreep * sp.d50));
+      return;
+    }
+    if (sp.damping == 0) break;
+    log(
+        fmt::format("pack: round {}: stone {} (x {:.4g}, y {:.4g} m) moved {:.3g} mm in {} s undamped (allowed "
+                    "{:.3g}): damped ({} 1/s) until every stone is at rest",
+                    round, worst, q.x[worst], q.y[worst], 1e3 * moved, kCheck, 1e3 * kCreep * sp.d50, sp.damping));
+    bool rested = false;
+    spent +=
+        settle(sim, res.rest_threshold, kHold, sp.max_time - spent, kHold, rested, {{}, {}, sp.damping, false, true});
+  }
+  res.settle_time += spent;
+  log("pack: NOT every stone at rest within dem.pack.max_time");
+}
+
 /// 4. The caisson set on the settled mound and settled with it under its weight and the still
 /// water: damped (sp.damping) until at rest, then kCheck seconds without damping, at whose end it
 /// must still be at rest (else damped again, until sp.max_time).
@@ -214,7 +276,7 @@ void settle_caisson(std::unique_ptr<Simulation>& sim, const PackSpec& sp, PackRe
   const long every = std::max(1L, std::lround(1e-3 / sim->dt()));
   for (int round = 1; sim->time() < sp.max_time; ++round) {
     const double damped = settle(*sim, res.rest_threshold, kHold, sp.max_time - sim->time(), kHold, res.at_rest,
-                                 {trace, still, sp.damping, water});
+                                 {trace, still, sp.damping, water, true});
     if (sp.damping == 0) break;
     log(fmt::format("pack: {} with the settling damping {} 1/s after {:.3g} s (round {}); then {} s without it",
                     res.at_rest ? "at rest" : "NOT at rest", sp.damping, damped, round, kCheck));
@@ -225,14 +287,14 @@ void settle_caisson(std::unique_ptr<Simulation>& sim, const PackSpec& sp, PackRe
       step_once(*sim, water);
       if (n % every) continue;
       trace();
-      if (double(n) * sim->dt() > kCheck - kHold) sum += free_energy_per_stone(*sim), ++count;
+      if (double(n) * sim->dt() > kCheck - kHold) sum = std::max(sum, largest_free_energy(*sim)), ++count;
     }
-    res.at_rest = count > 0 && sum / double(count) < res.rest_threshold && still();
+    res.at_rest = count > 0 && sum < res.rest_threshold && still();
     if (res.at_rest) break;
     log(
-        fmt::format("pack: moving again without the damping ({:.3g} J per free stone, the caisson's fastest point "
+        fmt::format("pack: moving again without the damping (the fastest stone {:.3g} J, the caisson's fastest point "
                     "{:.3g} m/s)",
-                    sum / double(std::max(1L, count)), *std::max_element(speeds.begin(), speeds.end())));
+                    sum, *std::max_element(speeds.begin(), speeds.end())));
   }
   res.settle_time += sim->time();
   res.caisson_speed = speeds.empty() ? 0.0 : *std::max_element(speeds.begin(), speeds.end());
@@ -352,11 +414,13 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
   res.stones = t.particles.size();
   log(fmt::format("pack: trimmed to the profile: {} stones kept ({} fixed in the bottom layer, centre below {:.4g} m)",
                   res.stones, res.fixed, m.base_level + sp.fixed_layer * sp.d50));
-  // 3. the mound alone, to rest without damping (its slopes find their own rest)
+  // 3. the mound alone, to rest without damping (its slopes find their own rest), then stone by stone
   sim = std::make_unique<Simulation>(std::move(t));
   res.settle_time = settle(*sim, res.rest_threshold, kHold, sp.max_time, kHold, res.at_rest);
   log(fmt::format("pack: the trimmed mound {} after {:.3g} s simulated ({:.3g} s wall), {:.3g} J per free stone",
-                  res.at_rest ? "at rest" : "NOT at rest", res.settle_time, seconds(), free_energy_per_stone(*sim)));
+                  res.at_rest ? "at rest on average" : "still moving (on average)", res.settle_time, seconds(),
+                  free_energy_per_stone(*sim)));
+  settle_stones(*sim, sp, res, log);
   if (sp.caisson.present) settle_caisson(sim, sp, res, log);
   res.energy_per_stone = free_energy_per_stone(*sim);
   const Particles& q = sim->particles();
@@ -364,8 +428,9 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
     if (q.body[i] < 0) res.highest_above = std::max(res.highest_above, q.y[i] - profile_height(m, q.x[i]));
   res.porosity = trapezoid_porosity(q, m, sp.d50 / 20);
   log(fmt::format(
-      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone at the end (at rest: a mean "
-      "below {:.3g} J over 0.05 s){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); highest centre "
+      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone at the end (at rest: every "
+      "free stone below {:.3g} J over 0.05 s){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); "
+      "highest centre "
       "{:.3g} m "
       "above the profile",
       res.settle_time, seconds(), res.energy_per_stone, res.rest_threshold,

@@ -7,7 +7,9 @@
 //   3. stones whose centre lies below base_level + fixed_layer D50 are fixed (a rough base);
 //   4. trimmed to the profile (stones whose centre lies above it are removed), the side walls
 //      removed, settled again without damping until the kinetic energy per free stone is below
-//      rest_energy x m50 g D50 (m50 the mass of a stone of diameter D50);
+//      rest_energy x m50 g D50 (m50 the mass of a stone of diameter D50); then stone by stone:
+//      0.1 s undamped in which no free stone may move farther than 0.002 D50, else damped until
+//      every stone's energy is below that threshold, and checked again;
 //   5. with a caisson: set on the highest stone under it and settled with the mound under its
 //      weight and the still water on its panels, damped (viscous, -damping m v: the equilibrium is
 //      the undamped one) until at rest, then 0.1 s undamped, at whose end the stones and the
