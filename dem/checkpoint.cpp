@@ -34,14 +34,16 @@ void io_pairs(cosim::Archive& a, const char* name, std::vector<int>& i, std::vec
 }
 
 void io_warm(cosim::Archive& a, const char* name, std::vector<sq::WarmStart>& w) {
-  std::vector<double> c, s, r;  // the contact point's angle (cos, sin) and its polar radius
-  for (const sq::WarmStart& x : w) c.push_back(x.c), s.push_back(x.s), r.push_back(x.r);
+  // the start's angle (cos, sin), its polar radius, and the turn it is ahead of the contact point
+  std::vector<double> c, s, r, d;
+  for (const sq::WarmStart& x : w) c.push_back(x.c), s.push_back(x.s), r.push_back(x.r), d.push_back(x.d);
   a.io(std::string(name) + "_c", c), a.io(std::string(name) + "_s", s), a.io(std::string(name) + "_r", r);
+  a.io(std::string(name) + "_d", d);
   if (a.writing()) return;
-  if (r.size() != c.size() || s.size() != c.size())
+  if (r.size() != c.size() || s.size() != c.size() || d.size() != c.size())
     throw cosim::InputError(fmt::format("{}: the warm starts {} are of unequal columns (damaged?)", a.path(), name));
   w.resize(c.size());
-  for (std::size_t k = 0; k < c.size(); ++k) w[k] = {c[k], s[k], r[k]};
+  for (std::size_t k = 0; k < c.size(); ++k) w[k] = {c[k], s[k], r[k], d[k]};
 }
 
 }  // namespace
@@ -55,6 +57,9 @@ void NeighborList::checkpoint(cosim::Archive& a) {
     io_pairs(a, name, list->i, list->j, list->e_s);
     auto here = a.scope(name);
     io_warm(a, "start_i", list->start_i), io_warm(a, "start_j", list->start_j);
+    a.io("gap", list->gap);
+    if (!a.writing() && list->gap.size() != list->i.size())
+      throw cosim::InputError(fmt::format("{}: the gaps of {} do not match its pairs (damaged?)", a.path(), name));
   }
   a.io("builds", builds_), a.io("skin", skin_), a.io("x_ref", x_ref_), a.io("y_ref", y_ref_);
 }

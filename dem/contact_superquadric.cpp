@@ -48,7 +48,7 @@ inline double support_bound(const Shape& s, double vx, double vy) { return s.a *
 template <int Ni, int Nj>
 bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                     double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
-                    sq::SearchCounters& count, double tol) {
+                    sq::SearchCounters& count, double tol, double& gap) {
   // separating axis along the line of the centres, D = x_j - x_i = d u: h_i(u) + h_j(-u) < d,
   // times d (the bounds are homogeneous): no root and no division
   const double dx = xj - xi, dy = yj - yi;
@@ -58,16 +58,19 @@ bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i
     w_i = w_j = sq::WarmStart{};  // not followed while apart
     return false;
   }
-  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count, tol);
+  double open = -1.0;
+  if (sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count, tol, &open)) return true;
+  if (open >= 0.0) gap = sq::open_gap < Nj == 0 ? 0 : Nj > (sj, open), w_i.d = 0.0;  // (no prediction over the skip)
+  return false;
 }
 
 /// Dispatch on the pair's exponent classes (a switch, inlined: no indirect call per contact).
 bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj,
                     double yj, double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
-                    sq::SearchCounters& n, double tol) {
+                    sq::SearchCounters& n, double tol, double& gap) {
 #define DEM_SQ_CASE(A, B, NA, NB) \
   case 3 * (A) + (B):             \
-    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol);
+    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol, gap);
   switch (k) {
     DEM_SQ_CASE(0, 0, 0, 0)
     DEM_SQ_CASE(0, 1, 0, 2)
@@ -78,7 +81,7 @@ bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, dou
     DEM_SQ_CASE(2, 0, 4, 0)
     DEM_SQ_CASE(2, 1, 4, 2)
     default:
-      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol);
+      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol, gap);
   }
 #undef DEM_SQ_CASE
 }
@@ -144,7 +147,16 @@ void superquadric_orientations(Context& c) {
     t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
   }
   // (apart: a checkpoint restores the angle caches, not these)
-  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size()), t.sq_class.resize(S.size());
+  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size()), t.sq_class.resize(S.size()), t.sq_move.resize(S.size());
+  // the farthest any point of a stone moved over the last step (x += dt v, theta += dt omega), with
+  // a margin for the rounding of the update (4 ulp of the coordinates); a body's member: infinite
+  for (std::size_t k = 0; k < S.size(); ++k) {
+    const auto i = static_cast<std::size_t>(S.particle[k]);
+    t.sq_move[k] = p.body[i] >= 0 ? std::numeric_limits<double>::infinity()
+                                  : (std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.omega[i]) * p.radius[i]) *
+                                            c.dt * (1.0 + 1e-12) +
+                                        4e-16 * (std::abs(p.x[i]) + std::abs(p.y[i]) + p.radius[i]);
+  }
   for (std::size_t k = 0; k < S.size(); ++k) t.sq_ia[k] = 1.0 / S.a[k], t.sq_ib[k] = 1.0 / S.b[k];
   for (std::size_t k = 0; k < S.size(); ++k)  // class_index without branches
     t.sq_class[k] = static_cast<int>(S.n[k] == 2.0) + 2 * static_cast<int>(S.n[k] == 4.0);
@@ -182,21 +194,26 @@ void sq_sq(Context& c) {
   const View v(c);
   const Particles& p = v.p;
   const SuperquadricShapes& S = v.S;
-  const double *cs = v.cs, *sn = v.sn;
+  const double *cs = v.cs, *sn = v.sn, *move = c.scratch.sq_move.data();
   SqPairs& L = c.nl.sq_sq;
   sq::SearchCounters count;
   for (std::size_t k = 0; k < L.size(); ++k) {
     const int i = L.i[k], j = L.j[k];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
     if (dx * dx + dy * dy >= rs * rs) {  // bounding circles apart
-      L.e_s[k] = 0.0, L.start_i[k] = L.start_j[k] = sq::WarmStart{};
+      L.e_s[k] = 0.0, L.start_i[k] = L.start_j[k] = sq::WarmStart{}, L.gap[k] = 0.0;
       continue;
     }
     const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
+    if (L.gap[k] > 0.0) {  // found apart by a gap that their motion since has not used up: still apart
+      L.gap[k] -= move[a] + move[b];
+      if (L.gap[k] > 0.0) continue;
+      L.gap[k] = 0.0;
+    }
     const Shape si = v.shape(a), sj = v.shape(b);
     ContactGeometry g;
     if (!sq_sq_dispatch(3 * v.cls[a] + v.cls[b], si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j], cs[b], sn[b],
-                        L.start_i[k], L.start_j[k], g, count, c.sq_tolerance)) {
+                        L.start_i[k], L.start_j[k], g, count, c.sq_tolerance, L.gap[k])) {
       L.e_s[k] = 0.0;
       continue;
     }

@@ -25,6 +25,7 @@ inline void copy_state(const DiscPairs& old, std::size_t k, DiscPairs& now, std:
 inline void copy_state(const WallPairs& old, std::size_t k, WallPairs& now, std::size_t m) { now.e_s[m] = old.e_s[k]; }
 inline void copy_state(const SqPairs& old, std::size_t k, SqPairs& now, std::size_t m) {
   now.e_s[m] = old.e_s[k], now.start_i[m] = old.start_i[k], now.start_j[m] = old.start_j[k];
+  now.gap[m] = old.gap[k];
 }
 
 /// Copy the history of pairs present in both sorted lists (merge walk on the pair key).
@@ -39,13 +40,14 @@ void carry_history(const List& old, List& now, const std::vector<int>& old_b, co
 
 void clear(DiscPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(); }
 void clear(WallPairs& l) { l.i.clear(), l.w.clear(), l.e_s.clear(); }
-void clear(SqPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(), l.start_i.clear(), l.start_j.clear(); }
+void clear(SqPairs& l) { l.i.clear(), l.j.clear(), l.e_s.clear(), l.start_i.clear(), l.start_j.clear(), l.gap.clear(); }
 void reset_state(DiscPairs& l) { l.e_s.assign(l.size(), 0.0); }
 void reset_state(WallPairs& l) { l.e_s.assign(l.size(), 0.0); }
 void reset_state(SqPairs& l) {
   l.e_s.assign(l.size(), 0.0);
   l.start_i.assign(l.size(), sq::WarmStart{});
   l.start_j.assign(l.size(), sq::WarmStart{});
+  l.gap.assign(l.size(), 0.0);
 }
 
 }  // namespace
@@ -89,6 +91,7 @@ void NeighborList::seed(const Particles& p, const std::vector<int>& i, const std
   }
   sq_sq.start_i.assign(sq_sq.size(), sq::WarmStart{}), sq_sq.start_j = sq_sq.start_i;
   sq_disc.start_i.assign(sq_disc.size(), sq::WarmStart{}), sq_disc.start_j = sq_disc.start_i;
+  sq_sq.gap.assign(sq_sq.size(), 0.0), sq_disc.gap.assign(sq_disc.size(), 0.0);
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {

@@ -172,13 +172,16 @@ inline void support(const Shape& s, double ux, double uy, double& x, double& y) 
   x = std::copysign(s.a * kx / T, ux), y = std::copysign(s.b * ky / T, uy);
 }
 
-/// The warm start of a contact-point search: the unit direction (cos phi, sin phi) of the last
-/// contact point's surface parameter (polar or, for n = 2, eccentric angle); c = NaN: none.
+/// The warm start of a contact-point search: the unit direction (cos phi, sin phi) of the
+/// surface parameter (polar or, for n = 2, eccentric angle) to start from; c = NaN: none.
+/// d (rad): the turn it is ahead of the last contact point: the search predicts where the point
+/// goes by turning it on by its change over the step before (0: the last contact point itself).
 /// r: the polar radius r(phi) there when known (n = 4), the first guess of the root S^(-1/n)
 /// (surface_derivatives); NaN: none.
 struct WarmStart {
   double c = std::numeric_limits<double>::quiet_NaN(), s = 0.0;
   double r = std::numeric_limits<double>::quiet_NaN();
+  double d = 0.0;
 };
 
 /// A rigid map of i's frame into j's: q = R(c, s) p + (tx, ty).
@@ -311,6 +314,22 @@ inline void turn(double& c, double& s, double t) {
   const double c2 = c * ct - s * st, s2 = s * ct + c * st, k = 1.5 - 0.5 * (c2 * c2 + s2 * s2);
   c = c2 * k, s = s2 * k;
 }
+/// Largest turn of a warm start's prediction (rad): a contact point that moved as far over a step
+/// is started from where it is (the prediction is for points that turn steadily).
+inline constexpr double kMaxPrediction = 2e-2;
+/// The next step's warm start from a search that ended at the direction (c, sn) by the last step
+/// `step` from the evaluation J (r0: the polar radius there), having turned by D since the last
+/// contact point: that point's change over the step, D, taken again (the direction turned on by D,
+/// its radius from J's series at step + D), so that a point turning steadily is found in one
+/// Newton iteration. None (d = 0, the point itself) after a search from samples (`warm` false) or
+/// for |D| >= kMaxPrediction.
+inline WarmStart predicted(double c, double sn, double r0, double r, double r1, double r2, double step, double D,
+                           bool warm) {
+  if (!warm || !(std::abs(D) < kMaxPrediction)) return {c, sn, r0, 0.0};
+  turn(c, sn, D);
+  const double t = step + D;
+  return {c, sn, r + t * (r1 + 0.5 * t * r2), D};
+}
 /// cos and sin of 2 pi k / 64, k = 0..63: the sampled starts.
 struct Circle64 {
   double c[64], s[64];
@@ -353,7 +372,9 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, d
   };
   if (count) ++count->calls;
   double c = w.c, sn = w.s, r0 = w.r;  // r0: the guess of the polar radius at (c, sn)
-  if (!std::isfinite(c)) {
+  const bool warm = std::isfinite(c);
+  double D = warm ? w.d : 0.0;  // the turn from the last contact point to (c, sn)
+  if (!warm) {
     if (count) ++count->cold;
     const int k = sample(2);
     c = circle.c[k], sn = circle.s[k], r0 = std::numeric_limits<double>::quiet_NaN();
@@ -365,15 +386,15 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, d
     const double g0 = depth_derivatives<Ni, Nj>(si, sj, f, c, sn, d1, d2, J, r0);
     if (!(d2 > 0.0)) break;
     const double step = std::clamp(-d1 / d2, -0.25, 0.25);
-    if (0.5 * std::abs(d1 * step) < 1e-14) {  // flat: stay
+    if (!(std::abs(step) < tol) && 0.5 * std::abs(d1 * step) < 1e-14) {  // flat: stay
       w = {c, sn, J.r};
       p[0] = J.p[0], p[1] = J.p[1];
       return g0;
     }
     detail::turn(c, sn, step);
     r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);  // N = 4: r at the new direction, to order step^3
+    D += step;
     if (std::abs(step) < tol) {
-      w = {c, sn, r0};
       if constexpr (Ni == 2) {
         p[0] = si.a * c, p[1] = si.b * sn;
       } else if constexpr (Ni == 4) {
@@ -381,6 +402,7 @@ double deepest(const Shape& si, const Shape& sj, const Frame& f, WarmStart& w, d
       } else {
         surface<Ni>(si, c, sn, p[0], p[1]);
       }
+      w = detail::predicted(c, sn, r0, J.r, J.r1, J.r2, step, D, warm);
       return g0 + 0.5 * d1 * step;  // the quadratic's minimum
     }
   }
@@ -415,19 +437,22 @@ inline Newton newton_step(const Shape& s, double c, double sn, double g0, double
                           WarmStart& w, double p[2], double& g, double tol) {
   if (!(d2 > 0.0)) return Newton::kFallback;
   const double step = std::clamp(-d1 / d2, -0.25, 0.25);
-  if (0.5 * std::abs(d1 * step) < 1e-14) {
+  if (!(std::abs(step) < tol) && 0.5 * std::abs(d1 * step) < 1e-14) {  // flat: stay
     w = {c, sn, J.r}, p[0] = J.p[0], p[1] = J.p[1], g = g0;
     return Newton::kDone;
   }
   turn(c, sn, step);
-  const double r0 = J.r + step * (J.r1 + 0.5 * step * J.r2);
-  w = {c, sn, r0};
-  if (!(std::abs(step) < tol)) return Newton::kGoOn;
+  const double r0 = J.r + step * (J.r1 + 0.5 * step * J.r2), D = w.d + step;
+  if (!(std::abs(step) < tol)) {
+    w = {c, sn, r0, D};  // deepest() goes on from here, D the turn so far
+    return Newton::kGoOn;
+  }
   if constexpr (N == 2) {
     p[0] = s.a * c, p[1] = s.b * sn;
   } else {
     p[0] = r0 * c, p[1] = r0 * sn;
   }
+  w = predicted(c, sn, r0, J.r, J.r1, J.r2, step, D, true);
   g = g0 + 0.5 * d1 * step;
   return Newton::kDone;
 }
@@ -526,8 +551,9 @@ inline V2 v_sqrt(V2 x) { return (V2)_mm_sqrt_pd((__m128d)x); }
 
 /// newton_step<4> of both lanes of depth_derivatives_pair4 (shape s[k] at (c[k], sn[k]), its
 /// evaluation g0[k], d1[k], d2[k], J[k], warm start w[k]), the same operations lane by lane; where
-/// both steps are below the series' 2e-2 rad and not flat (nearly every warm step) in the two
-/// lanes of a register, else by newton_step itself. w, p, g, st: as newton_step sets them.
+/// both searches end at this step (a step below tol and the series' 2e-2 rad: nearly every warm
+/// step) in the two lanes of a register, else by newton_step itself. w, p, g, st: as newton_step
+/// sets them.
 [[gnu::always_inline]] inline void newton_step_pair4(const Shape* const s[2], const double c[2], const double sn[2],
                                                      const double g0[2], const double d1[2], const double d2[2],
                                                      const SurfaceJet J[2], WarmStart* const w[2], double* const p[2],
@@ -535,26 +561,51 @@ inline V2 v_sqrt(V2 x) { return (V2)_mm_sqrt_pd((__m128d)x); }
   const V2 G0{g0[0], g0[1]}, G1{d1[0], d1[1]}, G2{d2[0], d2[1]};
   const V2 q = -G1 / G2, lo = V2{} - 0.25, hi = V2{} + 0.25;
   const V2 step = q < lo ? lo : hi < q ? hi : q;  // std::clamp
-  const V2i usual = (G2 > 0.0) & !(0.5 * v_abs(G1 * step) < 1e-14) & (v_abs(step) < 2e-2);
+  const V2i usual = (G2 > 0.0) & (v_abs(step) < 2e-2);
   const V2i done = v_abs(step) < tol;
   if (!(usual[0] && usual[1] && done[0] && done[1])) {
     for (int k = 0; k < 2; ++k)
       st[k] = newton_step<4>(*s[k], c[k], sn[k], g0[k], d1[k], d2[k], J[k], *w[k], p[k], g[k], tol);
     return;
   }
-  // turn() by the step (its series), then r there, the points, the quadratic's minimum
+  // turn() by the step (its series), then r there, the points, the quadratic's minimum, and
+  // predicted() of both lanes: the same operations
   const V2 C{c[0], c[1]}, Sn{sn[0], sn[1]}, r{J[0].r, J[1].r}, r1{J[0].r1, J[1].r1}, r2{J[0].r2, J[1].r2};
   V2 Cn = C, Sn2 = Sn;
   turn_pair(Cn, Sn2, step);
-  const V2 r0 = r + step * (r1 + 0.5 * step * r2);
+  const V2 r0 = r + step * (r1 + 0.5 * step * r2), D = V2{w[0]->d, w[1]->d} + step;
   const V2 P0 = r0 * Cn, P1 = r0 * Sn2, G = G0 + 0.5 * G1 * step;
+  const V2i ahead = v_abs(D) < kMaxPrediction;
+  V2 Cp = Cn, Sp = Sn2;
+  turn_pair(Cp, Sp, D);
+  const V2 t = step + D, rp = r + t * (r1 + 0.5 * t * r2);
   for (int k = 0; k < 2; ++k) {
-    *w[k] = {Cn[k], Sn2[k], r0[k]};
+    *w[k] = ahead[k] ? WarmStart{Cp[k], Sp[k], rp[k], D[k]} : WarmStart{Cn[k], Sn2[k], r0[k], 0.0};
     p[k][0] = P0[k], p[k][1] = P1[k], g[k] = G[k], st[k] = Newton::kDone;
   }
 }
 #endif
 }  // namespace detail
+
+/// A separation (m) that the shapes i and j keep when the least potential of j on i's surface is
+/// g >= 0 (contact_sq_sq's `open`): every point of i has j's gauge (F_j + 1)^(1/n) of at least
+/// s = (1 + g)^(1/n), so i lies outside s K_j (K_j scaled about its centre), which holds
+/// K_j + (s - 1) min(a, b) (K_j holds the disc of radius min(a, b) about its centre, n >= 2).
+/// s - 1 without cancellation: g / ((s + 1)(s^2 + 1)) for n = 4, g / (s + 1) for n = 2; less a
+/// millionth for round-off.
+template <int N>
+inline double open_gap(const Shape& sj, double g) {
+  double s1;
+  if constexpr (N == 4) {
+    const double s = std::sqrt(std::sqrt(1.0 + g));
+    s1 = g / ((s + 1.0) * (s * s + 1.0));
+  } else if constexpr (N == 2) {
+    s1 = g / (std::sqrt(1.0 + g) + 1.0);
+  } else {
+    s1 = std::expm1(std::log1p(g) / sj.n);
+  }
+  return s1 * std::min(sj.a, sj.b) * (1.0 - 1e-6);
+}
 
 /// A closed contact's geometry in the world frame.
 struct ContactGeometry {
@@ -568,11 +619,12 @@ struct ContactGeometry {
 /// Contact of the superquadrics i and j at (x, y, cos theta, sin theta); w_i, w_j hold and
 /// return the warm starts (a kernel drops both when the pair's bounding circles or boxes are
 /// apart, so that a pair that comes back starts from samples). Returns false (geometry untouched)
-/// when i has no point inside j.
+/// when i has no point inside j; then `open`, if given, receives the least potential of j found on
+/// i's surface (>= 0).
 template <int Ni, int Nj>
 bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                    double cj, double s_j, WarmStart& w_i, WarmStart& w_j, ContactGeometry& g,
-                   SearchCounters* count = nullptr, double tol = kSearchTolerance) {
+                   SearchCounters* count = nullptr, double tol = kSearchTolerance, double* open = nullptr) {
   Frame fij, fji;
 #if defined(__SSE2__)
   if constexpr (Ni == 4 && Nj == 4) {
@@ -616,6 +668,7 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
   if (const int k = begun(st_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k, tol);
   if (g_i >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
+    if (open) *open = g_i;
     return false;
   }
   if (const int k = begun(st_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k, tol);

@@ -3,12 +3,14 @@
 // and the dynamics: at rest on a wall and in a pile, energy in damped and undamped collisions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "neighbor_list.hpp"
 #include "scenes.hpp"
@@ -268,6 +270,7 @@ void expect_same(const sq::WarmStart& a, const sq::WarmStart& b, int trial) {
   EXPECT_EQ(a.c, b.c) << "trial " << trial;
   EXPECT_EQ(a.s, b.s) << "trial " << trial;
   EXPECT_EQ(a.r, b.r) << "trial " << trial;
+  EXPECT_EQ(a.d, b.d) << "trial " << trial;
 }
 
 TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
@@ -339,13 +342,105 @@ TEST(Superquadric, PairedWarmSearchIsTheOneAtATimeSearchBitForBit) {
   EXPECT_GE(paired_moves, 150);
 }
 
+TEST(Superquadric, PredictedWarmStartFollowsASteadyTurnInOneIteration) {
+  // A contact point that turns steadily, j spinning by 3e-4 rad a step (three times the default
+  // dem.search_tolerance, 1e-4 rad): started from the last contact point itself, each search takes
+  // two Newton iterations (the first step is the point's whole change, above the tolerance); the
+  // warm start turned on by the last change (WarmStart::d) takes one, its first step being only the
+  // change of the change. Either ends where a search from samples ends, within O(tol^2) rad: the
+  // depth g to 1e-9 of the overlap's potential and the point to 5e-10 m (5e-8 of the size; the
+  // search's error at tol 1e-4 is of order 1e-10 m on a 1 cm stone; measured 5e-11 m).
+  const sq::Shape A{0.010, 0.007, 4.0}, B{0.012, 0.008, 4.0};
+  const double xj = 0.004, yj = 0.0142;
+  long it_pred = 0, it_last = 0, searches = 0;
+  double dp = 0;       // the predicted search's point against the one from samples (m)
+  sq::WarmStart w, v;  // predicted; the last point itself
+  for (int k = 0; k < 200; ++k) {
+    const double tj = 0.6 + 3e-4 * k;
+    const sq::Frame f = sq::relative_frame(0, 0, 1, 0, xj, yj, std::cos(tj), std::sin(tj));
+    double p[2], q[2], o[2];
+    sq::SearchCounters cw, cv;
+    const double gw = sq::deepest<4, 4>(A, B, f, w, p, &cw), gv = sq::deepest<4, 4>(A, B, f, v, q, &cv);
+    const double r = std::hypot(q[0], q[1]);
+    v = {q[0] / r, q[1] / r, r, 0.0};  // no prediction
+    sq::WarmStart cold;
+    const double g = sq::deepest<4, 4>(A, B, f, cold, o);
+    ASSERT_LT(g, -1e-3) << "step " << k << ": not overlapping";
+    EXPECT_NEAR(gw, g, 1e-9 * std::abs(g)) << "step " << k;
+    EXPECT_NEAR(gv, g, 1e-9 * std::abs(g)) << "step " << k;
+    dp = std::max(dp, std::hypot(p[0] - o[0], p[1] - o[1]));
+    if (k < 10) continue;  // (the first steps learn the turn)
+    it_pred += cw.iterations, it_last += cv.iterations, ++searches;
+  }
+  std::printf("Newton iterations a search: %.3f predicted, %.3f from the last point; point %.3g m from samples'\n",
+              double(it_pred) / searches, double(it_last) / searches, dp);
+  EXPECT_LT(dp, 5e-10);
+  EXPECT_LT(double(it_pred) / searches, 1.05);
+  EXPECT_GT(double(it_last) / searches, 1.9);
+}
+
+TEST(Superquadric, OpenGapIsALowerBoundOfTheDistance) {
+  // A pair found open (i's deepest point outside j, potential g >= 0) keeps a separation of at
+  // least open_gap = ((1 + g)^(1/n) - 1) min(a_j, b_j) (superquadric.hpp): the kernel skips its
+  // search while the stones' motion since is below it. Over random near pairs of n = 4 and n = 2
+  // stones that do not touch, against the distance between the surfaces by sampling (4,000 points
+  // each, an upper estimate off the true distance by about 1e-8 m): never above it, and not far
+  // below on the whole (the ratio gap / distance is printed; measured 0.63 at least, median 0.86).
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int open = 0;
+  std::vector<double> ratio;
+  for (int trial = 0; trial < 300 && open < 60; ++trial) {
+    auto [A, B, ti, tj, xj, yj] = random_n4_pair(rng);
+    const double n = trial % 3 ? 4.0 : 2.0;
+    A.n = B.n = n;
+    sq::WarmStart wi, wj;
+    sq::ContactGeometry g{};
+    double depth = -1.0;
+    const double ci = std::cos(ti), si = std::sin(ti), cj = std::cos(tj), sj = std::sin(tj);
+    const bool closed = n == 4.0 ? sq::contact_sq_sq<4, 4>(A, 0, 0, ci, si, B, xj, yj, cj, sj, wi, wj, g, nullptr,
+                                                           sq::kSearchTolerance, &depth)
+                                 : sq::contact_sq_sq<2, 2>(A, 0, 0, ci, si, B, xj, yj, cj, sj, wi, wj, g, nullptr,
+                                                           sq::kSearchTolerance, &depth);
+    if (closed) continue;
+    ASSERT_GE(depth, 0.0) << "trial " << trial;
+    const double gap = n == 4.0 ? sq::open_gap<4>(B, depth) : sq::open_gap<2>(B, depth);
+    // the surfaces by sampling, in the world frame
+    const int m = 4000;
+    std::vector<double> px(m), py(m);
+    for (int k = 0; k < m; ++k) {
+      double x, y;
+      sq::surface<0>(A, std::cos(2 * kPi * k / m), std::sin(2 * kPi * k / m), x, y);
+      px[k] = ci * x - si * y, py[k] = si * x + ci * y;
+    }
+    double d2 = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < m; ++k) {
+      double x, y;
+      sq::surface<0>(B, std::cos(2 * kPi * k / m), std::sin(2 * kPi * k / m), x, y);
+      const double qx = xj + cj * x - sj * y, qy = yj + sj * x + cj * y;
+      for (int l = 0; l < m; ++l) d2 = std::min(d2, (qx - px[l]) * (qx - px[l]) + (qy - py[l]) * (qy - py[l]));
+    }
+    const double d = std::sqrt(d2);
+    EXPECT_LE(gap, d) << "trial " << trial << " n " << n;
+    EXPECT_GT(gap, 0.0) << "trial " << trial;
+    ++open, ratio.push_back(gap / d);
+  }
+  ASSERT_GE(open, 50);
+  std::sort(ratio.begin(), ratio.end());
+  std::printf("open pairs %d: gap / distance min %.3g, median %.3g, max %.3g\n", open, ratio.front(),
+              ratio[ratio.size() / 2], ratio.back());
+  EXPECT_GT(ratio[ratio.size() / 2], 0.05);
+}
+
 TEST(Superquadric, SearchToleranceSetsWhereTheSearchEnds) {
   // dem.search_tolerance: Newton's method converges quadratically, so a search that ends on a
   // step below tol (the step taken) is off the deepest point by O(tol^2) rad. Over
   // random n = 4 pairs moved from their converged contact by a step's worth (1e-3 of the size,
   // 1e-2 rad, the warm start 10-100x further off than a real step leaves it), against the same
   // search to 1e-9 rad: at 1e-4 (the default) the overlap within 1e-9 of itself, at 1e-2 within
-  // 0.1 % (measured 1.8e-11 and 2.4e-5); the loose tolerance takes fewer iterations (it fails if
+  // 0.1 % (measured 3.8e-10 and 2.4e-5: most of the first is the reference's, which stops on a
+  // flat g, a predicted decrease below 1e-14, without taking its last step of up to about 1e-7 rad,
+  // where the search at 1e-4 takes it); the loose tolerance takes fewer iterations (it fails if
   // the tolerance is not used).
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -468,7 +563,9 @@ TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
   // Verification (COSIM_VERIFICATION=1, about 15 s): the stones of superquadric_heap.toml poured
   // from its hopper for 3 s; every 10th step every stone pair whose warm start is set is searched
   // again from samples: the warm search finds the same contacts (none missed, none extra) and the
-  // same overlaps (to 1e-3). Measured: 4.07 million checks, no difference (over 4 s: 5.8 million).
+  // same overlaps (to 1e-3); and every pair the kernel skips as apart (its gap, contact_superquadric.cpp,
+  // larger than the stones' last step of motion) is open by a search from samples. Measured
+  // (before the gaps): 4.07 million checks, no difference (over 4 s: 5.8 million).
   if (!std::getenv("COSIM_VERIFICATION")) GTEST_SKIP() << "verification: set COSIM_VERIFICATION=1";
   PairLaw law = stiffened(table1_rubble_rubble(), 100);
   Scene s = two_material_scene(law, 4e-5, 0, -9.81);
@@ -479,7 +576,7 @@ TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
   s.add_wall(-0.7, 1.65, -0.06, 0.5, 1);
   s.add_wall(0.06, 0.5, 0.7, 1.65, 1);
   Simulation sim(std::move(s));
-  long checked = 0, missed = 0, extra = 0, differ = 0;
+  long checked = 0, missed = 0, extra = 0, differ = 0, skipped = 0, skipped_closed = 0;
   for (long k = 1; k <= 75000; ++k) {
     sim.step();
     if (k % 10) continue;
@@ -487,10 +584,27 @@ TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
     const SuperquadricShapes& S = p.shapes;
     const SqPairs& L = sim.neighbors().sq_sq;
     for (std::size_t q = 0; q < L.size(); ++q) {
-      if (!std::isfinite(L.start_i[q].c)) continue;
       const int i = L.i[q], j = L.j[q];
       const auto a = std::size_t(S.of_particle[i]), b = std::size_t(S.of_particle[j]);
       const sq::Shape si{S.a[a], S.b[a], S.n[a]}, sj{S.a[b], S.b[b], S.n[b]};
+      // a pair skipped as apart (its gap left after the step's motion, less the motion since):
+      // a search from samples must find it open
+      const double moved = [&] {
+        double m = 0;
+        for (int r : {i, j})
+          m += (std::abs(p.vx[r]) + std::abs(p.vy[r]) + std::abs(p.omega[r]) * p.radius[r]) * sim.dt();
+        return m;
+      }();
+      if (L.gap[q] > moved) {
+        sq::WarmStart ci, cj;
+        sq::ContactGeometry h{};
+        ++skipped;
+        skipped_closed +=
+            sq::contact_sq_sq<4, 4>(si, p.x[i], p.y[i], std::cos(p.theta[i]), std::sin(p.theta[i]), sj, p.x[j], p.y[j],
+                                    std::cos(p.theta[j]), std::sin(p.theta[j]), ci, cj, h);
+        continue;
+      }
+      if (!std::isfinite(L.start_i[q].c)) continue;
       sq::WarmStart wi = L.start_i[q], wj = L.start_j[q], ci, cj;
       sq::ContactGeometry g{}, h{};
       const double c_i = std::cos(p.theta[i]), s_i = std::sin(p.theta[i]);
@@ -502,9 +616,13 @@ TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
       differ += warm && cold && std::abs(g.delta - h.delta) > 1e-3 * std::max(1e-6, std::abs(h.delta));
     }
   }
-  std::printf("hopper pour: %ld warm searches checked, %ld missed, %ld extra, %ld overlaps differ\n", checked, missed,
-              extra, differ);
+  std::printf(
+      "hopper pour: %ld warm searches checked, %ld missed, %ld extra, %ld overlaps differ; %ld pairs skipped as apart, "
+      "%ld of them closed\n",
+      checked, missed, extra, differ, skipped, skipped_closed);
   EXPECT_GT(checked, 1000000);
+  EXPECT_GT(skipped, 100000);
+  EXPECT_EQ(skipped_closed, 0);
   EXPECT_EQ(missed, 0);
   EXPECT_EQ(extra, 0);
   EXPECT_EQ(differ, 0);
