@@ -29,9 +29,6 @@ struct ThreadForces {
   std::vector<double> sq_theta_ref, sq_cos_ref, sq_sin_ref;  // the last angles they were exact at
   std::vector<double> sq_ia, sq_ib;                          // 1/a, 1/b of each superquadric this step
   std::vector<int> sq_class;  // the exponent class index of each superquadric (contact_superquadric.cpp)
-  // m: how far any point of each superquadric moved over the last step, at most ((|vx| + |vy|) dt +
-  // |omega| dt R, R its bounding radius); infinite for a body's member (placed by its body)
-  std::vector<double> sq_move;
   void resize(int threads, std::size_t n);
 };
 

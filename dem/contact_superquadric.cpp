@@ -110,6 +110,15 @@ inline void apply(Context& c, int i, int j, int mat_j, const ContactGeometry& g,
     c.stats.max_overlap_ratio = std::max(c.stats.max_overlap_ratio, g.delta / (2.0 * size));
 }
 
+/// The farthest any point of particle i moved over the last step (x += dt v, theta += dt omega):
+/// at most (|vx| + |vy| + |omega| R) dt, R its bounding radius, with a margin for the rounding of
+/// the update (4 ulp of the coordinates); infinite for a body's member (placed by its body).
+inline double moved(const Particles& p, int i, double dt) {
+  if (p.body[i] >= 0) return std::numeric_limits<double>::infinity();
+  return (std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.omega[i]) * p.radius[i]) * dt * (1.0 + 1e-12) +
+         4e-16 * (std::abs(p.x[i]) + std::abs(p.y[i]) + p.radius[i]);
+}
+
 /// What the superquadric kernels read: the particles, their shapes, cos and sin of their angles.
 struct View {
   const Particles& p;
@@ -147,16 +156,7 @@ void superquadric_orientations(Context& c) {
     t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
   }
   // (apart: a checkpoint restores the angle caches, not these)
-  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size()), t.sq_class.resize(S.size()), t.sq_move.resize(S.size());
-  // the farthest any point of a stone moved over the last step (x += dt v, theta += dt omega), with
-  // a margin for the rounding of the update (4 ulp of the coordinates); a body's member: infinite
-  for (std::size_t k = 0; k < S.size(); ++k) {
-    const auto i = static_cast<std::size_t>(S.particle[k]);
-    t.sq_move[k] = p.body[i] >= 0 ? std::numeric_limits<double>::infinity()
-                                  : (std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.omega[i]) * p.radius[i]) *
-                                            c.dt * (1.0 + 1e-12) +
-                                        4e-16 * (std::abs(p.x[i]) + std::abs(p.y[i]) + p.radius[i]);
-  }
+  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size()), t.sq_class.resize(S.size());
   for (std::size_t k = 0; k < S.size(); ++k) t.sq_ia[k] = 1.0 / S.a[k], t.sq_ib[k] = 1.0 / S.b[k];
   for (std::size_t k = 0; k < S.size(); ++k)  // class_index without branches
     t.sq_class[k] = static_cast<int>(S.n[k] == 2.0) + 2 * static_cast<int>(S.n[k] == 4.0);
@@ -194,7 +194,7 @@ void sq_sq(Context& c) {
   const View v(c);
   const Particles& p = v.p;
   const SuperquadricShapes& S = v.S;
-  const double *cs = v.cs, *sn = v.sn, *move = c.scratch.sq_move.data();
+  const double *cs = v.cs, *sn = v.sn;
   SqPairs& L = c.nl.sq_sq;
   sq::SearchCounters count;
   for (std::size_t k = 0; k < L.size(); ++k) {
@@ -206,7 +206,7 @@ void sq_sq(Context& c) {
     }
     const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
     if (L.gap[k] > 0.0) {  // found apart by a gap that their motion since has not used up: still apart
-      L.gap[k] -= move[a] + move[b];
+      L.gap[k] -= moved(p, i, c.dt) + moved(p, j, c.dt);
       if (L.gap[k] > 0.0) continue;
       L.gap[k] = 0.0;
     }
