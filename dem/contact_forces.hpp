@@ -27,8 +27,6 @@ struct ThreadForces {
   std::vector<std::vector<double>> fx, fy, torque;
   std::vector<double> sq_cos, sq_sin;                        // cos and sin of each superquadric's angle this step
   std::vector<double> sq_theta_ref, sq_cos_ref, sq_sin_ref;  // the last angles they were exact at
-  std::vector<double> sq_ia, sq_ib;                          // 1/a, 1/b of each superquadric this step
-  std::vector<int> sq_class;  // the exponent class index of each superquadric (contact_superquadric.cpp)
   void resize(int threads, std::size_t n);
 };
 

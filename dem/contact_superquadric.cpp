@@ -28,9 +28,6 @@ namespace {
 using sq::ContactGeometry;
 using sq::Shape;
 
-/// Index 0, 1, 2 of the exponent classes 0 (any n), 2, 4.
-inline int class_index(double n) { return n == 2.0 ? 1 : n == 4.0 ? 2 : 0; }
-
 /// f(N) with N the exponent class of n as a compile-time constant (2, 4, or 0: any n).
 template <class F>
 inline bool by_class(double n, F f) {
@@ -124,15 +121,15 @@ struct View {
   const Particles& p;
   const SuperquadricShapes& S;
   const double *cs, *sn, *ia, *ib;
-  const int* cls;  // class_index of each superquadric's exponent
+  const int* cls;  // the exponent class index of each superquadric (SuperquadricShapes::cls)
   explicit View(const Context& c)
       : p(c.p),
         S(c.p.shapes),
         cs(c.scratch.sq_cos.data()),
         sn(c.scratch.sq_sin.data()),
-        ia(c.scratch.sq_ia.data()),
-        ib(c.scratch.sq_ib.data()),
-        cls(c.scratch.sq_class.data()) {}
+        ia(c.p.shapes.ia.data()),
+        ib(c.p.shapes.ib.data()),
+        cls(c.p.shapes.cls.data()) {}
   /// The shape of the superquadric k, with the step's inverses of its half-axes.
   Shape shape(std::size_t k) const { return Shape{S.a[k], S.b[k], S.n[k], ia[k], ib[k]}; }
 };
@@ -155,11 +152,6 @@ void superquadric_orientations(Context& c) {
     t.sq_cos_ref.resize(S.size()), t.sq_sin_ref.resize(S.size());
     t.sq_cos.resize(S.size()), t.sq_sin.resize(S.size());
   }
-  // (apart: a checkpoint restores the angle caches, not these)
-  t.sq_ia.resize(S.size()), t.sq_ib.resize(S.size()), t.sq_class.resize(S.size());
-  for (std::size_t k = 0; k < S.size(); ++k) t.sq_ia[k] = 1.0 / S.a[k], t.sq_ib[k] = 1.0 / S.b[k];
-  for (std::size_t k = 0; k < S.size(); ++k)  // class_index without branches
-    t.sq_class[k] = static_cast<int>(S.n[k] == 2.0) + 2 * static_cast<int>(S.n[k] == 4.0);
   auto one = [&](std::size_t k) {
     const double th = p.theta[static_cast<std::size_t>(S.particle[k])], d = th - t.sq_theta_ref[k];
     if (!(std::abs(d) < 2e-2)) {

@@ -71,6 +71,7 @@ std::size_t Scene::add_superquadric(double x, double y, double theta, double a, 
   S.of_particle[i] = static_cast<int>(S.size());
   S.particle.push_back(static_cast<int>(i));
   S.a.push_back(a), S.b.push_back(b), S.n.push_back(n), S.area.push_back(A);
+  S.ia.push_back(1.0 / a), S.ib.push_back(1.0 / b), S.cls.push_back(n == 2.0 ? 1 : n == 4.0 ? 2 : 0);
   bodies.member_dx.push_back(0), bodies.member_dy.push_back(0), bodies.member_dtheta.push_back(0);
   return i;
 }

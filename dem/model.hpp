@@ -29,6 +29,8 @@ struct SuperquadricShapes {
   std::vector<int> particle;     // index here -> particle
   std::vector<double> a, b, n;   // half-axes (m), exponent (-)
   std::vector<double> area;      // m^2 (for the buoyancy)
+  std::vector<double> ia, ib;    // 1/a, 1/b (1/m): the contact kernels multiply
+  std::vector<int> cls;          // exponent class index: 1 for n = 2, 2 for n = 4, 0 any other n
   std::size_t size() const { return a.size(); }
   bool empty() const { return a.empty(); }
   bool is_sq(std::size_t i) const { return !of_particle.empty() && of_particle[i] >= 0; }
