@@ -38,12 +38,35 @@ void io_warm(cosim::Archive& a, const char* name, std::vector<sq::WarmStart>& w)
   std::vector<double> c, s, r, d;
   for (const sq::WarmStart& x : w) c.push_back(x.c), s.push_back(x.s), r.push_back(x.r), d.push_back(x.d);
   a.io(std::string(name) + "_c", c), a.io(std::string(name) + "_s", s), a.io(std::string(name) + "_r", r);
-  a.io(std::string(name) + "_d", d);
+  if (a.writing() || a.has(std::string(name) + "_d")) a.io(std::string(name) + "_d", d);  // (older files: none)
   if (a.writing()) return;
+  if (d.empty()) d.assign(c.size(), 0.0);
   if (r.size() != c.size() || s.size() != c.size() || d.size() != c.size())
     throw cosim::InputError(fmt::format("{}: the warm starts {} are of unequal columns (damaged?)", a.path(), name));
   w.resize(c.size());
   for (std::size_t k = 0; k < c.size(); ++k) w[k] = {c[k], s[k], r[k], d[k]};
+}
+
+/// The open pairs' gaps (superquadric.hpp's Gap), one column per field; a file without them
+/// (older) gives none, which is safe: those pairs are searched.
+void io_gaps(cosim::Archive& a, const char* name, std::vector<sq::Gap>& gaps, std::size_t pairs) {
+  static const char* const kFields[] = {"gap", "gap_xi", "gap_yi", "gap_ti", "gap_xj", "gap_yj", "gap_tj"};
+  double sq::Gap::*const member[] = {&sq::Gap::g,  &sq::Gap::xi, &sq::Gap::yi, &sq::Gap::ti,
+                                     &sq::Gap::xj, &sq::Gap::yj, &sq::Gap::tj};
+  if (!a.writing() && !a.has("gap")) {
+    gaps.assign(pairs, sq::Gap{});
+    return;
+  }
+  if (!a.writing()) gaps.assign(pairs, sq::Gap{});
+  for (int f = 0; f < 7; ++f) {
+    std::vector<double> col;
+    for (const sq::Gap& x : gaps) col.push_back(x.*member[f]);
+    a.io(kFields[f], col);
+    if (a.writing()) continue;
+    if (col.size() != pairs)
+      throw cosim::InputError(fmt::format("{}: the gaps of {} do not match its pairs (damaged?)", a.path(), name));
+    for (std::size_t k = 0; k < pairs; ++k) gaps[k].*member[f] = col[k];
+  }
 }
 
 }  // namespace
@@ -57,9 +80,7 @@ void NeighborList::checkpoint(cosim::Archive& a) {
     io_pairs(a, name, list->i, list->j, list->e_s);
     auto here = a.scope(name);
     io_warm(a, "start_i", list->start_i), io_warm(a, "start_j", list->start_j);
-    a.io("gap", list->gap);
-    if (!a.writing() && list->gap.size() != list->i.size())
-      throw cosim::InputError(fmt::format("{}: the gaps of {} do not match its pairs (damaged?)", a.path(), name));
+    io_gaps(a, name, list->gap, list->i.size());
   }
   a.io("builds", builds_), a.io("skin", skin_), a.io("x_ref", x_ref_), a.io("y_ref", y_ref_);
 }

@@ -45,7 +45,7 @@ inline double support_bound(const Shape& s, double vx, double vy) { return s.a *
 template <int Ni, int Nj>
 bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj, double yj,
                     double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
-                    sq::SearchCounters& count, double tol, double& gap) {
+                    sq::SearchCounters& count, double tol, double& open) {
   // separating axis along the line of the centres, D = x_j - x_i = d u: h_i(u) + h_j(-u) < d,
   // times d (the bounds are homogeneous): no root and no division
   const double dx = xj - xi, dy = yj - yi;
@@ -55,19 +55,16 @@ bool sq_sq_geometry(const Shape& si, double xi, double yi, double ci, double s_i
     w_i = w_j = sq::WarmStart{};  // not followed while apart
     return false;
   }
-  double open = -1.0;
-  if (sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count, tol, &open)) return true;
-  if (open >= 0.0) gap = sq::open_gap < Nj == 0 ? 0 : Nj > (sj, open), w_i.d = 0.0;  // (no prediction over the skip)
-  return false;
+  return sq::contact_sq_sq<Ni, Nj>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, &count, tol, &open);
 }
 
 /// Dispatch on the pair's exponent classes (a switch, inlined: no indirect call per contact).
 bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, double s_i, const Shape& sj, double xj,
                     double yj, double cj, double s_j, sq::WarmStart& w_i, sq::WarmStart& w_j, ContactGeometry& g,
-                    sq::SearchCounters& n, double tol, double& gap) {
+                    sq::SearchCounters& n, double tol, double& open) {
 #define DEM_SQ_CASE(A, B, NA, NB) \
   case 3 * (A) + (B):             \
-    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol, gap);
+    return sq_sq_geometry<NA, NB>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol, open);
   switch (k) {
     DEM_SQ_CASE(0, 0, 0, 0)
     DEM_SQ_CASE(0, 1, 0, 2)
@@ -78,7 +75,7 @@ bool sq_sq_dispatch(int k, const Shape& si, double xi, double yi, double ci, dou
     DEM_SQ_CASE(2, 0, 4, 0)
     DEM_SQ_CASE(2, 1, 4, 2)
     default:
-      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol, gap);
+      return sq_sq_geometry<4, 4>(si, xi, yi, ci, s_i, sj, xj, yj, cj, s_j, w_i, w_j, g, n, tol, open);
   }
 #undef DEM_SQ_CASE
 }
@@ -107,13 +104,29 @@ inline void apply(Context& c, int i, int j, int mat_j, const ContactGeometry& g,
     c.stats.max_overlap_ratio = std::max(c.stats.max_overlap_ratio, g.delta / (2.0 * size));
 }
 
-/// The farthest any point of particle i moved over the last step (x += dt v, theta += dt omega):
-/// at most (|vx| + |vy| + |omega| R) dt, R its bounding radius, with a margin for the rounding of
-/// the update (4 ulp of the coordinates); infinite for a body's member (placed by its body).
-inline double moved(const Particles& p, int i, double dt) {
-  if (p.body[i] >= 0) return std::numeric_limits<double>::infinity();
-  return (std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.omega[i]) * p.radius[i]) * dt * (1.0 + 1e-12) +
-         4e-16 * (std::abs(p.x[i]) + std::abs(p.y[i]) + p.radius[i]);
+/// The farthest any point of particle i has moved from the pose (x0, y0, t0): at most
+/// |x - x0| + |y - y0| + |theta - t0| R, R its bounding radius (whatever moved it: steps of any
+/// size, damping, parking).
+inline double moved_since(const Particles& p, int i, double x0, double y0, double t0) {
+  return std::abs(p.x[i] - x0) + std::abs(p.y[i] - y0) + std::abs(p.theta[i] - t0) * p.radius[i];
+}
+
+/// Largest dem.search_tolerance at which open pairs are given gaps: their potential g is then
+/// within about 1e-12 of the least one on i's surface (the search's error goes as the
+/// tolerance squared).
+constexpr double kGapTolerance = 1e-3;
+
+/// The gap of the open pair (i, j) from the least potential g >= 0 of j on i's surface, at their
+/// poses now: open_gap (superquadric.hpp) less a margin for the round-off of the positions and of
+/// the turned cos and sin (1e-15 of the coordinates and radii); none for a body's member or when
+/// the margin leaves nothing.
+sq::Gap gap_of(const Particles& p, int i, int j, const Shape& sj, int cls_j, double g) {
+  if (p.body[i] >= 0 || p.body[j] >= 0) return {};
+  const double G = cls_j == 2 ? sq::open_gap<4>(sj, g) : cls_j == 1 ? sq::open_gap<2>(sj, g) : sq::open_gap<0>(sj, g);
+  const double margin =
+      1e-15 * (std::abs(p.x[i]) + std::abs(p.y[i]) + std::abs(p.x[j]) + std::abs(p.y[j]) + p.radius[i] + p.radius[j]);
+  if (!(G > margin)) return {};
+  return {G - margin, p.x[i], p.y[i], p.theta[i], p.x[j], p.y[j], p.theta[j]};
 }
 
 /// What the superquadric kernels read: the particles, their shapes, cos and sin of their angles.
@@ -193,20 +206,21 @@ void sq_sq(Context& c) {
     const int i = L.i[k], j = L.j[k];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
     if (dx * dx + dy * dy >= rs * rs) {  // bounding circles apart
-      L.e_s[k] = 0.0, L.start_i[k] = L.start_j[k] = sq::WarmStart{}, L.gap[k] = 0.0;
+      L.e_s[k] = 0.0, L.start_i[k] = L.start_j[k] = sq::WarmStart{}, L.gap[k] = sq::Gap{};
       continue;
     }
-    const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
-    if (L.gap[k] > 0.0) {  // found apart by a gap that their motion since has not used up: still apart
-      L.gap[k] -= moved(p, i, c.dt) + moved(p, j, c.dt);
-      if (L.gap[k] > 0.0) continue;
-      L.gap[k] = 0.0;
+    if (sq::Gap& G = L.gap[k]; G.g > 0.0) {  // found apart by a gap that their motion since has not used up
+      if (moved_since(p, i, G.xi, G.yi, G.ti) + moved_since(p, j, G.xj, G.yj, G.tj) < G.g) continue;
+      G = sq::Gap{};
     }
+    const auto a = static_cast<std::size_t>(S.of_particle[i]), b = static_cast<std::size_t>(S.of_particle[j]);
     const Shape si = v.shape(a), sj = v.shape(b);
     ContactGeometry g;
+    double open = -1.0;
     if (!sq_sq_dispatch(3 * v.cls[a] + v.cls[b], si, p.x[i], p.y[i], cs[a], sn[a], sj, p.x[j], p.y[j], cs[b], sn[b],
-                        L.start_i[k], L.start_j[k], g, count, c.sq_tolerance, L.gap[k])) {
+                        L.start_i[k], L.start_j[k], g, count, c.sq_tolerance, open)) {
       L.e_s[k] = 0.0;
+      if (open >= 0.0 && c.sq_tolerance <= kGapTolerance) L.gap[k] = gap_of(p, i, j, sj, v.cls[b], open);
       continue;
     }
     apply(c, i, j, p.material[j], g, std::min({si.a, si.b, sj.a, sj.b}), L.e_s[k]);

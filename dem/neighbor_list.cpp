@@ -47,7 +47,7 @@ void reset_state(SqPairs& l) {
   l.e_s.assign(l.size(), 0.0);
   l.start_i.assign(l.size(), sq::WarmStart{});
   l.start_j.assign(l.size(), sq::WarmStart{});
-  l.gap.assign(l.size(), 0.0);
+  l.gap.assign(l.size(), sq::Gap{});
 }
 
 }  // namespace
@@ -91,7 +91,7 @@ void NeighborList::seed(const Particles& p, const std::vector<int>& i, const std
   }
   sq_sq.start_i.assign(sq_sq.size(), sq::WarmStart{}), sq_sq.start_j = sq_sq.start_i;
   sq_disc.start_i.assign(sq_disc.size(), sq::WarmStart{}), sq_disc.start_j = sq_disc.start_i;
-  sq_sq.gap.assign(sq_sq.size(), 0.0), sq_disc.gap.assign(sq_disc.size(), 0.0);
+  sq_sq.gap.assign(sq_sq.size(), sq::Gap{}), sq_disc.gap.assign(sq_disc.size(), sq::Gap{});
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {

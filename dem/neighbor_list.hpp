@@ -33,9 +33,9 @@ struct SqPairs {
   std::vector<int> i, j;
   std::vector<double> e_s;  // N
   std::vector<sq::WarmStart> start_i, start_j;
-  /// m: a separation the pair is known to keep (superquadric pairs found open), less the largest
-  /// motion of both since; > 0: still apart, not searched (contact_superquadric.cpp). 0: none.
-  std::vector<double> gap;
+  /// A separation the pair keeps while near the poses it was found open at (superquadric.hpp,
+  /// contact_superquadric.cpp): still apart, not searched. g = 0: none.
+  std::vector<sq::Gap> gap;
   std::size_t size() const { return i.size(); }
 };
 

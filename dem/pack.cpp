@@ -156,7 +156,8 @@ double settle(Simulation& sim, double threshold, double min_time, double max_tim
 constexpr double kDepositFactor = 10.0, kHold = 0.05;
 /// After the damped settling, the pack runs this long without the damping and must still be at rest.
 constexpr double kCheck = 0.1;
-/// Every stone at rest: over kCheck seconds undamped no free stone moves farther than this x d50.
+/// Every stone at rest: over kCheck seconds undamped no point of a free stone moves farther than
+/// this x d50 from where it started (checked each 1 ms).
 constexpr double kCreep = 2e-3;
 
 /// The caisson's base on the highest bounding circle of the stones under it.
@@ -202,36 +203,48 @@ Scene scene_now(const Simulation& sim) {
 /// 3b. Every stone at rest, not only the mound on average: one stone can rock on its rounded
 /// corners like a rocking chair (no rolling resistance damps it; in the small test mound one rocked
 /// 0.07 rad with a period of 0.2 s for seconds) or creep at its friction limit while the mean
-/// energy is far below the threshold. Rounds of: damped (sp.damping) until every free stone's
-/// energy stays below the threshold for kHold, then kCheck seconds undamped, in which no free stone
-/// may move farther than kCreep d50; for at most sp.max_time (a stage of its own). Viscous damping
-/// leaves the equilibria as they are; it only ends the motion about them.
+/// energy is far below the threshold. Rounds of: kCheck seconds undamped, in which no point of a
+/// free stone may move farther than kCreep d50 from its start (checked each 1 ms); else damped
+/// (sp.damping) until every free stone's energy stays below the threshold for kHold, and checked
+/// again; for at most sp.max_time (a stage of its own; the last check may end it up to kCheck
+/// later). With a caisson, settle_caisson then judges the rest again (the stones' largest energy
+/// and the caisson's speed). Viscous damping leaves the equilibria as they are; it only ends the
+/// motion about them.
 void settle_stones(Simulation& sim, const PackSpec& sp, PackResult& res,
                    const std::function<void(const std::string&)>& log) {
   const Particles& q = sim.particles();
   double spent = 0;
   for (int round = 1; spent < sp.max_time; ++round) {
-    const std::vector<double> x = q.x, y = q.y;
-    const long steps = std::lround(kCheck / sim.dt());
-    for (long n = 0; n < steps; ++n) sim.step();
-    spent += double(steps) * sim.dt();
+    // the largest excursion of any point of a free stone from where it starts, each 1 ms (a
+    // stone that rocks back to its start by the end is caught on the way): |dx| + |dtheta| R
+    const std::vector<double> x = q.x, y = q.y, th = q.theta;
+    const long steps = std::lround(kCheck / sim.dt()), every = std::max(1L, std::lround(1e-3 / sim.dt()));
     double moved = 0;
     std::size_t worst = 0;
-    for (std::size_t i = 0; i < q.size(); ++i)
-      if (q.inv_mass[i] > 0 && q.body[i] < 0)
-        if (const double d = std::hypot(q.x[i] - x[i], q.y[i] - y[i]); d > moved) moved = d, worst = i;
+    for (long n = 1; n <= steps; ++n) {
+      sim.step();
+      if (n % every && n < steps) continue;
+      for (std::size_t i = 0; i < q.size(); ++i)
+        if (q.inv_mass[i] > 0 && q.body[i] < 0)
+          if (const double d = std::hypot(q.x[i] - x[i], q.y[i] - y[i]) + std::abs(q.theta[i] - th[i]) * q.radius[i];
+              d > moved)
+            moved = d, worst = i;
+    }
+    spent += double(steps) * sim.dt();
     res.at_rest = moved < kCreep * sp.d50;
     if (res.at_rest) {
       res.settle_time += spent;
-      log(fmt::format("pack: every stone at rest: none moved more than {:.3g} mm in {} s undamped (allowed {:.3g})",
-                      1e3 * moved, kCheck, 1e3 * kCreep * sp.d50));
+      log(fmt::format(
+          "pack: every stone at rest: no point of one moved more than {:.3g} mm in {} s undamped (allowed {:.3g})",
+          1e3 * moved, kCheck, 1e3 * kCreep * sp.d50));
       return;
     }
     if (sp.damping == 0) break;
-    log(
-        fmt::format("pack: round {}: stone {} (x {:.4g}, y {:.4g} m) moved {:.3g} mm in {} s undamped (allowed "
-                    "{:.3g}): damped ({} 1/s) until every stone is at rest",
-                    round, worst, q.x[worst], q.y[worst], 1e3 * moved, kCheck, 1e3 * kCreep * sp.d50, sp.damping));
+    log(fmt::format(
+        "pack: round {}: a point of stone {} (x {:.4g}, y {:.4g} m) moved {:.3g} mm in {} s undamped (allowed "
+        "{:.3g}): damped ({} 1/s) until every stone is at rest",
+        round, worst, q.x[worst], q.y[worst], 1e3 * moved, kCheck, 1e3 * kCreep * sp.d50, sp.damping));
+    if (spent >= sp.max_time) break;
     bool rested = false;
     spent +=
         settle(sim, res.rest_threshold, kHold, sp.max_time - spent, kHold, rested, {{}, {}, sp.damping, false, true});
@@ -428,8 +441,9 @@ PackResult pack_mound(const Scene& base, const PackSpec& sp, const std::function
     if (q.body[i] < 0) res.highest_above = std::max(res.highest_above, q.y[i] - profile_height(m, q.x[i]));
   res.porosity = trapezoid_porosity(q, m, sp.d50 / 20);
   log(fmt::format(
-      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone at the end (at rest: every "
-      "free stone below {:.3g} J over 0.05 s){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); "
+      "pack: settled in {:.3g} s simulated ({:.3g} s wall in all): {:.3g} J per free stone at the end (at rest stone "
+      "by "
+      "stone; the energy threshold {:.3g} J){}; 2-D area porosity of the trapezoid {:.3f} (the flume keeps 0.44); "
       "highest centre "
       "{:.3g} m "
       "above the profile",

@@ -847,10 +847,11 @@ int pack_case(const cosim::RunOptions& o) {
                                                                                : ", under its weight"));
   }
   if (!r.at_rest)
-    cosim::log_line(kProgram, false,
-                    fmt::format("warning: the pack is not at rest after dem.pack.max_time = {} s: {:.3g} J per free "
-                                "stone, the threshold {:.3g} J",
-                                sp.max_time, r.energy_per_stone, r.rest_threshold));
+    cosim::log_line(
+        kProgram, false,
+        fmt::format("warning: the pack is not at rest stone by stone after dem.pack.max_time = {} s: {:.3g} J per free "
+                    "stone, the threshold {:.3g} J",
+                    sp.max_time, r.energy_per_stone, r.rest_threshold));
   return cosim::kExitOk;
 }
 

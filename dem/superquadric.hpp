@@ -184,6 +184,14 @@ struct WarmStart {
   double d = 0.0;
 };
 
+/// A separation g (m) that a pair of stones found open keeps while they stay near the poses they
+/// had then (x, y, theta of i and j): apart as long as the farthest any point of either has moved
+/// since, |x - x0| + |y - y0| + |theta - theta0| R per stone (R its bounding radius), stays below
+/// g. g = 0: none.
+struct Gap {
+  double g = 0.0, xi = 0.0, yi = 0.0, ti = 0.0, xj = 0.0, yj = 0.0, tj = 0.0;
+};
+
 /// A rigid map of i's frame into j's: q = R(c, s) p + (tx, ty).
 struct Frame {
   double c, s, tx, ty;
@@ -317,6 +325,7 @@ inline void turn(double& c, double& s, double t) {
 /// Largest turn of a warm start's prediction (rad): a contact point that moved as far over a step
 /// is started from where it is (the prediction is for points that turn steadily).
 inline constexpr double kMaxPrediction = 2e-2;
+static_assert(kMaxPrediction <= 2e-2, "the paired path turns the prediction by turn()'s series, below 2e-2 rad");
 /// The next step's warm start from a search that ended at the direction (c, sn) by the last step
 /// `step` from the evaluation J (r0: the polar radius there), having turned by D since the last
 /// contact point: that point's change over the step, D, taken again (the direction turned on by D,
@@ -668,7 +677,16 @@ bool contact_sq_sq(const Shape& si, double xi, double yi, double ci, double s_i,
   if (const int k = begun(st_i); k >= 0) g_i = deepest<Ni, Nj>(si, sj, fij, w_i, pi, count, k, tol);
   if (g_i >= 0.0) {
     w_j = WarmStart{};  // j's point is not followed while the pair is open: stale when it closes
-    if (open) *open = g_i;
+    if (open) {
+      // i's warm start is the point found, without a prediction: the pair may skip steps now
+      *open = g_i;
+      if constexpr (Ni == 2) {
+        w_i = {pi[0] * si.ia, pi[1] * si.ib, 0.0, 0.0};
+      } else {
+        const double r = std::hypot(pi[0], pi[1]);
+        w_i = {pi[0] / r, pi[1] / r, r, 0.0};
+      }
+    }
     return false;
   }
   if (const int k = begun(st_j); k >= 0) g_j = deepest<Nj, Ni>(sj, si, fji, w_j, pj, count, k, tol);

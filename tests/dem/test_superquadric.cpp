@@ -379,56 +379,97 @@ TEST(Superquadric, PredictedWarmStartFollowsASteadyTurnInOneIteration) {
   EXPECT_GT(double(it_last) / searches, 1.9);
 }
 
+/// The distance between the surfaces of A at the origin (angle ti) and B at (xj, yj) (angle tj):
+/// the closest pair of 2,000 samples each, then each side's parameter refined 400-fold over two
+/// samples either side of it (off the true distance by far less than 1e-4 of it).
+double surface_distance(const sq::Shape& A, double ti, const sq::Shape& B, double tj, double xj, double yj) {
+  auto point = [](const sq::Shape& s, double t, double x0, double y0, double phi, double& x, double& y) {
+    double u, v;
+    sq::surface<0>(s, std::cos(phi), std::sin(phi), u, v);
+    x = x0 + std::cos(t) * u - std::sin(t) * v, y = y0 + std::sin(t) * u + std::cos(t) * v;
+  };
+  const int m = 2000;
+  const double h = 2 * kPi / m;
+  std::vector<double> px(m), py(m);
+  for (int k = 0; k < m; ++k) point(A, ti, 0, 0, k * h, px[k], py[k]);
+  double best = std::numeric_limits<double>::infinity(), fa = 0, fb = 0;
+  for (int l = 0; l < m; ++l) {
+    double qx, qy;
+    point(B, tj, xj, yj, l * h, qx, qy);
+    for (int k = 0; k < m; ++k)
+      if (const double d2 = (qx - px[k]) * (qx - px[k]) + (qy - py[k]) * (qy - py[k]); d2 < best)
+        best = d2, fa = k * h, fb = l * h;
+  }
+  const int r = 400;
+  std::vector<double> ax(r + 1), ay(r + 1);
+  for (int k = 0; k <= r; ++k) point(A, ti, 0, 0, fa - 2 * h + 4 * h * k / r, ax[k], ay[k]);
+  for (int l = 0; l <= r; ++l) {
+    double qx, qy;
+    point(B, tj, xj, yj, fb - 2 * h + 4 * h * l / r, qx, qy);
+    for (int k = 0; k <= r; ++k) best = std::min(best, (qx - ax[k]) * (qx - ax[k]) + (qy - ay[k]) * (qy - ay[k]));
+  }
+  return std::sqrt(best);
+}
+
 TEST(Superquadric, OpenGapIsALowerBoundOfTheDistance) {
   // A pair found open (i's deepest point outside j, potential g >= 0) keeps a separation of at
   // least open_gap = ((1 + g)^(1/n) - 1) min(a_j, b_j) (superquadric.hpp): the kernel skips its
-  // search while the stones' motion since is below it. Over random near pairs of n = 4 and n = 2
-  // stones that do not touch, against the distance between the surfaces by sampling (4,000 points
-  // each, an upper estimate off the true distance by about 1e-8 m): never above it, and not far
-  // below on the whole (the ratio gap / distance is printed; measured 0.63 at least, median 0.86).
+  // search while the stones stay within it of where they were. For two convex shapes apart, F_j on
+  // i's surface has one local minimum (its sublevel sets on the curve are arcs), so the search's
+  // is the least. Over random pairs of n = 4 and n = 2 stones, near (centres 0.9-1.2 (a_i + a_j)
+  // apart) and nearly touching (moved out from touching by 1e-2, 1e-3 and 1e-4 of a_i), against the
+  // distance between the surfaces (surface_distance): never above it (the bound with max(a, b)
+  // instead of min fails here), and not far below on the whole (measured: 455 open pairs, 360 of them
+  // nearly touching; gap / distance 0.32-1, median 0.86).
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  int open = 0;
+  int open = 0, near = 0;
   std::vector<double> ratio;
-  for (int trial = 0; trial < 300 && open < 60; ++trial) {
-    auto [A, B, ti, tj, xj, yj] = random_n4_pair(rng);
-    const double n = trial % 3 ? 4.0 : 2.0;
-    A.n = B.n = n;
+  auto check = [&](const sq::Shape& A, const sq::Shape& B, double ti, double tj, double xj, double yj, int trial) {
     sq::WarmStart wi, wj;
     sq::ContactGeometry g{};
     double depth = -1.0;
     const double ci = std::cos(ti), si = std::sin(ti), cj = std::cos(tj), sj = std::sin(tj);
-    const bool closed = n == 4.0 ? sq::contact_sq_sq<4, 4>(A, 0, 0, ci, si, B, xj, yj, cj, sj, wi, wj, g, nullptr,
-                                                           sq::kSearchTolerance, &depth)
-                                 : sq::contact_sq_sq<2, 2>(A, 0, 0, ci, si, B, xj, yj, cj, sj, wi, wj, g, nullptr,
-                                                           sq::kSearchTolerance, &depth);
-    if (closed) continue;
-    ASSERT_GE(depth, 0.0) << "trial " << trial;
-    const double gap = n == 4.0 ? sq::open_gap<4>(B, depth) : sq::open_gap<2>(B, depth);
-    // the surfaces by sampling, in the world frame
-    const int m = 4000;
-    std::vector<double> px(m), py(m);
-    for (int k = 0; k < m; ++k) {
-      double x, y;
-      sq::surface<0>(A, std::cos(2 * kPi * k / m), std::sin(2 * kPi * k / m), x, y);
-      px[k] = ci * x - si * y, py[k] = si * x + ci * y;
-    }
-    double d2 = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < m; ++k) {
-      double x, y;
-      sq::surface<0>(B, std::cos(2 * kPi * k / m), std::sin(2 * kPi * k / m), x, y);
-      const double qx = xj + cj * x - sj * y, qy = yj + sj * x + cj * y;
-      for (int l = 0; l < m; ++l) d2 = std::min(d2, (qx - px[l]) * (qx - px[l]) + (qy - py[l]) * (qy - py[l]));
-    }
-    const double d = std::sqrt(d2);
-    EXPECT_LE(gap, d) << "trial " << trial << " n " << n;
+    const bool closed = A.n == 4.0 ? sq::contact_sq_sq<4, 4>(A, 0, 0, ci, si, B, xj, yj, cj, sj, wi, wj, g, nullptr,
+                                                             sq::kSearchTolerance, &depth)
+                                   : sq::contact_sq_sq<2, 2>(A, 0, 0, ci, si, B, xj, yj, cj, sj, wi, wj, g, nullptr,
+                                                             sq::kSearchTolerance, &depth);
+    if (closed) return false;
+    EXPECT_GE(depth, 0.0) << "trial " << trial;
+    const double gap = A.n == 4.0 ? sq::open_gap<4>(B, depth) : sq::open_gap<2>(B, depth);
+    const double d = surface_distance(A, ti, B, tj, xj, yj);
+    EXPECT_LE(gap, d) << "trial " << trial << " n " << A.n << " distance " << d;
     EXPECT_GT(gap, 0.0) << "trial " << trial;
     ++open, ratio.push_back(gap / d);
+    return true;
+  };
+  for (int trial = 0; trial < 120; ++trial) {
+    auto [A, B, ti, tj, xj, yj] = random_n4_pair(rng);
+    A.n = B.n = trial % 3 ? 4.0 : 2.0;
+    check(A, B, ti, tj, xj, yj, trial);
+    // touching along this direction, by bisection on the centres' distance; then moved out
+    double lo = 0.2, hi = 3.0;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      sq::WarmStart wi, wj;
+      sq::ContactGeometry g{};
+      const bool c = A.n == 4.0 ? sq::contact_sq_sq<4, 4>(A, 0, 0, std::cos(ti), std::sin(ti), B, mid * xj, mid * yj,
+                                                          std::cos(tj), std::sin(tj), wi, wj, g)
+                                : sq::contact_sq_sq<2, 2>(A, 0, 0, std::cos(ti), std::sin(ti), B, mid * xj, mid * yj,
+                                                          std::cos(tj), std::sin(tj), wi, wj, g);
+      (c ? lo : hi) = mid;
+    }
+    const double r = std::hypot(xj, yj);
+    for (double e : {1e-2, 1e-3, 1e-4}) {
+      const double k = hi + e * A.a / r;
+      near += check(A, B, ti, tj, k * xj, k * yj, trial);
+    }
   }
-  ASSERT_GE(open, 50);
+  ASSERT_GE(open, 300);
+  ASSERT_GE(near, 300);
   std::sort(ratio.begin(), ratio.end());
-  std::printf("open pairs %d: gap / distance min %.3g, median %.3g, max %.3g\n", open, ratio.front(),
-              ratio[ratio.size() / 2], ratio.back());
+  std::printf("open pairs %d (%d nearly touching): gap / distance min %.3g, median %.3g, max %.3g\n", open, near,
+              ratio.front(), ratio[ratio.size() / 2], ratio.back());
   EXPECT_GT(ratio[ratio.size() / 2], 0.05);
 }
 
@@ -563,8 +604,8 @@ TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
   // Verification (COSIM_VERIFICATION=1, about 15 s): the stones of superquadric_heap.toml poured
   // from its hopper for 3 s; every 10th step every stone pair whose warm start is set is searched
   // again from samples: the warm search finds the same contacts (none missed, none extra) and the
-  // same overlaps (to 1e-3); and every pair the kernel skips as apart (its gap, contact_superquadric.cpp,
-  // larger than the stones' last step of motion) is open by a search from samples. Measured
+  // same overlaps (to 1e-3); and every pair the next step skips as apart (its gap,
+  // contact_superquadric.cpp, larger than the stones' motion since) is open by a search from samples. Measured
   // (before the gaps): 4.07 million checks, no difference (over 4 s: 5.8 million).
   if (!std::getenv("COSIM_VERIFICATION")) GTEST_SKIP() << "verification: set COSIM_VERIFICATION=1";
   PairLaw law = stiffened(table1_rubble_rubble(), 100);
@@ -587,15 +628,13 @@ TEST(Superquadric, WarmSearchAgreesWithColdInAHopperPour) {
       const int i = L.i[q], j = L.j[q];
       const auto a = std::size_t(S.of_particle[i]), b = std::size_t(S.of_particle[j]);
       const sq::Shape si{S.a[a], S.b[a], S.n[a]}, sj{S.a[b], S.b[b], S.n[b]};
-      // a pair skipped as apart (its gap left after the step's motion, less the motion since):
-      // a search from samples must find it open
-      const double moved = [&] {
-        double m = 0;
-        for (int r : {i, j})
-          m += (std::abs(p.vx[r]) + std::abs(p.vy[r]) + std::abs(p.omega[r]) * p.radius[r]) * sim.dt();
-        return m;
-      }();
-      if (L.gap[q] > moved) {
+      // a pair the next step skips as apart (its gap larger than how far the stones moved since
+      // it was found open, the kernel's test): a search from samples must find it open
+      const sq::Gap& G = L.gap[q];
+      auto moved = [&](int r, double x0, double y0, double t0) {
+        return std::abs(p.x[r] - x0) + std::abs(p.y[r] - y0) + std::abs(p.theta[r] - t0) * p.radius[r];
+      };
+      if (G.g > 0.0 && moved(i, G.xi, G.yi, G.ti) + moved(j, G.xj, G.yj, G.tj) < G.g) {
         sq::WarmStart ci, cj;
         sq::ContactGeometry h{};
         ++skipped;
