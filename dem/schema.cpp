@@ -116,7 +116,8 @@ void declare_dem_keys(Schema& s) {
   s.real("dem.search_tolerance", 1e-4, "rad", Range::closed(1e-9, 0.1),
          "Superquadric contact search: the Newton step on the surface's polar angle below which the search for "
          "the point deepest in the other stone ends (the error after it is of order its square). The study "
-         "cases/studies/sq_search_tolerance.toml supports the default (README, Studies).");
+         "cases/studies/sq_search_tolerance.toml supports the default (README, Studies). Above 1e-3 pairs found "
+         "open get no gap (they are searched every step).");
 
   s.section("dem.mound", "How the rubble mound is modelled.", false);
   s.option("dem.mound.model", "particles", {"particles", "rigid"},
