@@ -53,11 +53,10 @@ void io_gaps(cosim::Archive& a, const char* name, std::vector<sq::Gap>& gaps, st
   static const char* const kFields[] = {"gap", "gap_xi", "gap_yi", "gap_ti", "gap_xj", "gap_yj", "gap_tj"};
   double sq::Gap::*const member[] = {&sq::Gap::g,  &sq::Gap::xi, &sq::Gap::yi, &sq::Gap::ti,
                                      &sq::Gap::xj, &sq::Gap::yj, &sq::Gap::tj};
-  if (!a.writing() && !a.has("gap")) {
+  if (!a.writing()) {
     gaps.assign(pairs, sq::Gap{});
-    return;
+    if (!a.has("gap")) return;
   }
-  if (!a.writing()) gaps.assign(pairs, sq::Gap{});
   for (int f = 0; f < 7; ++f) {
     std::vector<double> col;
     for (const sq::Gap& x : gaps) col.push_back(x.*member[f]);

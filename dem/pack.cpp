@@ -63,17 +63,20 @@ Scene empty_like(const Scene& base) {
   return s;
 }
 
+/// The kinetic energy (translation + rotation) of particle i, J per thickness.
+double stone_energy(const Particles& p, std::size_t i) {
+  double e = 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+  if (p.inv_inertia[i] > 0) e += 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
+  return e;
+}
+
 /// The kinetic energy of the free stones (not the bodies) per free stone, J per thickness.
 double free_energy_per_stone(const Simulation& sim) {
   const Particles& p = sim.particles();
   double e = 0;
   long free = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.inv_mass[i] == 0.0) continue;
-    ++free;
-    e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-    if (p.inv_inertia[i] > 0) e += 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.inv_mass[i] != 0.0) e += stone_energy(p, i), ++free;
   return free > 0 ? e / double(free) : 0.0;
 }
 
@@ -82,12 +85,8 @@ double free_energy_per_stone(const Simulation& sim) {
 double largest_free_energy(const Simulation& sim) {
   const Particles& p = sim.particles();
   double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.inv_mass[i] == 0.0 || p.body[i] >= 0) continue;
-    double k = 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-    if (p.inv_inertia[i] > 0) k += 0.5 * p.omega[i] * p.omega[i] / p.inv_inertia[i];
-    e = std::max(e, k);
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.inv_mass[i] != 0.0 && p.body[i] < 0) e = std::max(e, stone_energy(p, i));
   return e;
 }
 
